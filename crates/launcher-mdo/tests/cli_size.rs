@@ -144,6 +144,13 @@ fn bad_inputs_exit_2_with_one_line() {
     assert_one_line_error(&run(&bad_p), "stage.propellant");
     let bad_key = write("bad-key", &format!("{CENTAUR}\nwings = 2\n"));
     assert_one_line_error(&run(&bad_key), "wings");
+    // A pressure-fed tank cannot feed a chamber at a higher pressure (42 bar here).
+    let starved = write(
+        "starved",
+        &format!("{CENTAUR}\nfeed = \"pressure\"\ntank_pressure_bar = 20\n"),
+    );
+    assert_one_line_error(&run(&starved), "oxidizer_pressure_pa");
+    let _ = std::fs::remove_file(starved);
     let missing = PathBuf::from("/nonexistent/stage.toml");
     assert_one_line_error(&run(&missing), "/nonexistent/stage.toml");
     for p in [bad_d, bad_p, bad_key] {

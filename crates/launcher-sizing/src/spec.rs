@@ -531,11 +531,44 @@ impl StageSpec {
         self.margins.validate()?;
         non_negative("mass_above_kg", self.mass_above_kg)?;
         self.subsystems.validate()?;
+        self.validate_feed_pressure()?;
         if self.subsystems.electric_pumps && self.engine.feed == Feed::Pressure {
             return Err(SizingError::Launcher(format!(
                 "stage '{}': electric_pumps needs pump feed, not pressure feed",
                 self.name
             )));
+        }
+        Ok(())
+    }
+}
+
+impl StageSpec {
+    /// A pressure-fed stage's tanks feed its chambers, so a tank pressure that is given must
+    /// exceed the chamber pressure `pc` (the feed budget `p_t = pc + dp_injector +
+    /// dp_cooling + dp_lines` of Humble, Henry & Larson 1995, ch. 5; the default is the
+    /// budget [`crate::turbopump::injector_inlet_pressure_pa`]). Pump-fed tanks take any
+    /// pressure of [`TankSettings::validate`].
+    ///
+    /// # Errors
+    /// [`SizingError::OutOfRange`] for a pressure-fed tank at or below `pc`.
+    fn validate_feed_pressure(&self) -> Result<(), SizingError> {
+        if self.engine.feed != Feed::Pressure {
+            return Ok(());
+        }
+        let pc = self.engine.design.chamber_pressure_pa;
+        let t = &self.tanks;
+        for (name, p) in [
+            ("oxidizer_pressure_pa", t.oxidizer_pressure_pa),
+            ("fuel_pressure_pa", t.fuel_pressure_pa),
+        ] {
+            if let Some(p) = p.filter(|&p| p <= pc) {
+                return Err(SizingError::OutOfRange {
+                    name,
+                    value: p,
+                    min: pc,
+                    max: 1e8,
+                });
+            }
         }
         Ok(())
     }

@@ -417,8 +417,26 @@ mod tests {
         let (p_ox, p_f) = tank_pressures_pa(&s);
         assert_relative_eq!(p_ox, 1.35 * 2e6 + 0.05e6);
         assert_eq!(p_ox, p_f);
-        s.tanks.fuel_pressure_pa = Some(1e6);
-        assert_eq!(tank_pressures_pa(&s).1, 1e6);
+        s.tanks.fuel_pressure_pa = Some(3e6);
+        assert_eq!(tank_pressures_pa(&s).1, 3e6);
+    }
+
+    #[test]
+    fn a_pressure_fed_tank_below_the_chamber_pressure_is_refused() {
+        let mut s = spec();
+        s.engine.feed = Feed::Pressure;
+        s.engine.design = design(2e6);
+        s.tanks.fuel_pressure_pa = Some(1.5e6);
+        assert!(matches!(
+            s.validate(),
+            Err(SizingError::OutOfRange {
+                name: "fuel_pressure_pa",
+                ..
+            })
+        ));
+        // The same tank pressure feeds a pump.
+        s.engine.feed = Feed::Pump;
+        assert!(s.validate().is_ok());
     }
 
     #[test]
