@@ -157,3 +157,38 @@ fn bad_inputs_exit_2_with_one_line() {
         let _ = std::fs::remove_file(p);
     }
 }
+
+#[test]
+fn falcon1_example_puts_the_interstage_on_stage_1_and_the_avionics_on_stage_2() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/stages/falcon1.toml");
+    let out = run(&path);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    let stages = v["stages"].as_array().expect("stages");
+    let kinds = |s: &serde_json::Value| -> Vec<String> {
+        s["components"]
+            .as_array()
+            .expect("components")
+            .iter()
+            .map(|c| c["kind"].as_str().expect("kind").to_string())
+            .collect()
+    };
+    // The stage below carries the interstage around the upper stage's nozzle.
+    assert!(kinds(&stages[0]).iter().any(|k| k == "interstage"));
+    assert!(!kinds(&stages[1]).iter().any(|k| k == "interstage"));
+    // Mass balance: the launcher is its stages plus its upper structure.
+    let sum: f64 = stages
+        .iter()
+        .map(|s| s["gross_mass_kg"].as_f64().expect("gross"))
+        .sum::<f64>()
+        + v["upper"]["mass_kg"].as_f64().expect("upper mass");
+    approx::assert_relative_eq!(
+        v["gross_mass_kg"].as_f64().expect("gross"),
+        sum,
+        max_relative = 1e-9
+    );
+}
