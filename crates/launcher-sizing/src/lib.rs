@@ -89,9 +89,9 @@ pub use launcher::size_launcher;
 pub use launcher_interface::{EngineDesign, EngineDesignError, EngineDesignInputs};
 pub use material::{Material, SafetyFactors};
 pub use spec::{
-    BatteryCells, BottleKind, Bulkhead, ChamberSettings, EngineSpec, Feed, LauncherSpec, Margins,
-    NoseShape, PayloadEnvelope, PressurantSettings, PropellantData, StageSpec, SubsystemSettings,
-    TankSettings, TvcActuation, UpperStructureSpec,
+    BatteryCells, BottleKind, Bulkhead, ChamberCooling, ChamberSettings, EngineSpec, Feed,
+    LauncherSpec, Margins, NoseShape, PayloadEnvelope, PressurantSettings, PropellantData,
+    StageSpec, SubsystemSettings, TankSettings, TvcActuation, UpperStructureSpec,
 };
 pub use stage::size_stage;
 pub use upper::size_upper;

@@ -47,6 +47,20 @@ pub enum Feed {
     Pressure,
 }
 
+/// How the thrust chamber is cooled, which decides whether the feed must also push the
+/// propellant through a coolant jacket ([`crate::turbopump::feed_pressure_pa`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ChamberCooling {
+    /// Regenerative: the fuel flows through a jacket before the injector (default; Merlin,
+    /// RL10, Vulcain).
+    #[default]
+    Regenerative,
+    /// Ablative chamber and throat, radiation-cooled nozzle: no jacket (the Falcon 1's
+    /// Kestrel, Wikipedia Kestrel article).
+    Ablative,
+}
+
 /// Combustion chamber design settings.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -62,6 +76,9 @@ pub struct ChamberSettings {
     /// Length of the bell as a fraction of the 15 deg cone (default 0.8, Rao bell;
     /// Sutton & Biblarz sec. 3.4).
     pub bell_fraction: f64,
+    /// Chamber cooling (default regenerative); sets the jacket allowance of a pressure-fed
+    /// stage's tank pressure.
+    pub cooling: ChamberCooling,
 }
 
 impl Default for ChamberSettings {
@@ -71,6 +88,7 @@ impl Default for ChamberSettings {
             contraction_ratio: None,
             convergent_half_angle_rad: 30f64.to_radians(),
             bell_fraction: 0.8,
+            cooling: ChamberCooling::Regenerative,
         }
     }
 }
@@ -546,7 +564,7 @@ impl StageSpec {
     /// A pressure-fed stage's tanks feed its chambers, so a tank pressure that is given must
     /// exceed the chamber pressure `pc` (the feed budget `p_t = pc + dp_injector +
     /// dp_cooling + dp_lines` of Humble, Henry & Larson 1995, ch. 5; the default is the
-    /// budget [`crate::turbopump::injector_inlet_pressure_pa`]). Pump-fed tanks take any
+    /// budget [`crate::turbopump::feed_pressure_pa`]). Pump-fed tanks take any
     /// pressure of [`TankSettings::validate`].
     ///
     /// # Errors

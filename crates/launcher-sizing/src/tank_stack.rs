@@ -3,8 +3,9 @@
 //!
 //! - Split by the mixture ratio `R`: `m_ox = m_p R/(1+R)`, `m_f = m_p - m_ox`.
 //! - Ullage pressure: the input, else 0.3 MPa pump-fed ([`PUMP_FED_TANK_PRESSURE_PA`],
-//!   Humble et al. 1995: 0.2-0.35 MPa) or the injector inlet pressure `1.35 pc + 0.05 MPa`
-//!   pressure-fed ([`crate::turbopump::injector_inlet_pressure_pa`]).
+//!   Humble et al. 1995: 0.2-0.35 MPa) or the feed budget pressure-fed
+//!   ([`crate::turbopump::feed_pressure_pa`]: `1.35 pc + 0.05 MPa` for a regenerative
+//!   chamber, `1.2 pc + 0.05 MPa` for an ablative one).
 //! - Walls ([`crate::tank`]): separate tanks with their own heads, or a common bulkhead
 //!   owned by the forward tank; the head ratio flattened for a very short tank.
 //! - Layout from the stack top: forward tank, intertank (separate tanks: the facing heads
@@ -32,9 +33,10 @@ pub fn propellant_split_kg(propellant_kg: f64, r: f64) -> (f64, f64) {
 pub fn tank_pressures_pa(spec: &StageSpec) -> (f64, f64) {
     let default_p = match spec.engine.feed {
         Feed::Pump => PUMP_FED_TANK_PRESSURE_PA,
-        Feed::Pressure => {
-            turbopump::injector_inlet_pressure_pa(spec.engine.design.chamber_pressure_pa)
-        }
+        Feed::Pressure => turbopump::feed_pressure_pa(
+            spec.engine.design.chamber_pressure_pa,
+            spec.engine.chamber.cooling,
+        ),
     };
     let t = &spec.tanks;
     (
@@ -417,6 +419,8 @@ mod tests {
         let (p_ox, p_f) = tank_pressures_pa(&s);
         assert_relative_eq!(p_ox, 1.35 * 2e6 + 0.05e6);
         assert_eq!(p_ox, p_f);
+        s.engine.chamber.cooling = crate::spec::ChamberCooling::Ablative;
+        assert_relative_eq!(tank_pressures_pa(&s).0, 1.2 * 2e6 + 0.05e6);
         s.tanks.fuel_pressure_pa = Some(3e6);
         assert_eq!(tank_pressures_pa(&s).1, 3e6);
     }

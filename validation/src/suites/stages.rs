@@ -29,8 +29,8 @@ use crate::{CaseResult, Check, Comparison, Suite, SuiteReport, ValidationError, 
 use launcher_mdo::vehicle_build::propellant_data;
 use launcher_sizing::pressurization::TYPICAL_HEATED_GAS_TEMPERATURE_K;
 use launcher_sizing::{
-    Bulkhead, EngineSpec, Feed, Margins, Material, StageSpec, SubsystemSettings, TankSettings,
-    size_stage,
+    Bulkhead, ChamberCooling, ChamberSettings, EngineSpec, Feed, Margins, Material, StageSpec,
+    SubsystemSettings, TankSettings, size_stage,
 };
 use liquid_propulsion::{DataSheetEngine, PropellantPair};
 use serde::Deserialize;
@@ -85,6 +85,8 @@ pub(crate) struct Row {
     pub(crate) electric_pumps: Option<bool>,
     #[serde(default)]
     pub(crate) rcs: Option<bool>,
+    #[serde(default)]
+    pub(crate) cooling: Option<ChamberCooling>,
 }
 
 /// Default `(mixture ratio, vacuum Isp s)` of a pair when a row leaves them out: typical
@@ -166,7 +168,10 @@ pub(crate) fn stage_spec(
             n_engines: row.n_engines,
             design,
             feed,
-            chamber: Default::default(),
+            chamber: ChamberSettings {
+                cooling: row.cooling.unwrap_or_default(),
+                ..ChamberSettings::default()
+            },
             mass_kg: match engine {
                 EngineMass::Published => row.engine_mass_kg,
                 EngineMass::Relation => None,

@@ -11,9 +11,9 @@ use launcher_interface::G0_M_S2;
 use launcher_mdo::vehicle_build::propellant_data;
 use launcher_sizing::pressurization::TYPICAL_HEATED_GAS_TEMPERATURE_K;
 use launcher_sizing::{
-    BottleKind, Bulkhead, EngineSpec, Feed, LauncherSpec, Margins, Material, NoseShape,
-    PayloadEnvelope, StageSpec, SubsystemSettings, TankSettings, TvcActuation, UpperStructureSpec,
-    size_launcher, size_stage,
+    BottleKind, Bulkhead, ChamberCooling, ChamberSettings, EngineSpec, Feed, LauncherSpec, Margins,
+    Material, NoseShape, PayloadEnvelope, StageSpec, SubsystemSettings, TankSettings, TvcActuation,
+    UpperStructureSpec, size_launcher, size_stage,
 };
 use liquid_propulsion::{DataSheetEngine, PropellantPair};
 use serde::Deserialize;
@@ -50,6 +50,8 @@ struct StageFile {
     mass_flow_kg_s: Option<f64>,
     #[serde(default)]
     feed: Feed,
+    #[serde(default)]
+    cooling: ChamberCooling,
     #[serde(default)]
     engine_mass_kg: Option<f64>,
     #[serde(default)]
@@ -202,7 +204,10 @@ fn stage_spec(s: &StageFile, key: &str) -> Result<StageSpec, CliError> {
             n_engines: s.n_engines,
             design,
             feed: s.feed,
-            chamber: Default::default(),
+            chamber: ChamberSettings {
+                cooling: s.cooling,
+                ..ChamberSettings::default()
+            },
             mass_kg: s.engine_mass_kg,
         },
         tanks,
