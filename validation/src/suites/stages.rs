@@ -22,7 +22,9 @@
 //! `vehicle_mass_kg` empty takes the crate's default vehicle class (the stage's propellant
 //! plus the mass above it; `launcher_sizing::scale`); `heated_pressurant` true heats the
 //! pressurant to `TYPICAL_HEATED_GAS_TEMPERATURE_K`, `electric_pumps` true sizes a battery,
-//! `rcs` true a cold-gas reaction-control system (all three empty: false). The rows and
+//! `rcs` true a cold-gas reaction-control system (all three empty: false); `cooling`
+//! `ablative` drops the regenerative-jacket allowance from a pressure-fed stage's tank
+//! pressure (empty: regenerative). The rows and
 //! this sizing are shared with the `small_stages` suite.
 
 use crate::{CaseResult, Check, Comparison, Suite, SuiteReport, ValidationError, read_rows};
