@@ -153,10 +153,14 @@ mod tests {
 
     #[test]
     fn lox_lh2_heritage_chamber_confirms_the_default() {
-        // RL10A-3-3: the a-priori factors are within 0.6 % of the flown chamber (0.4 % with the
-        // narrower fit of issue 3; 0.55 % since the range extension of issue 16).
+        // RL10A-3-3: the a-priori factors reproduce the flown chamber within the LOX/LH2
+        // vacuum-Isp surface's own stated error against CEA over the extended grid, 1.60 %
+        // max (docs/models/propulsion.md, `cea` suite, issue 16): a check of the factors
+        // cannot be finer than the surface it rides on. Measured: 0.55 % (0.4 % on the
+        // narrower issue-3 grid, whose LOX/LH2 max error was 0.76 %).
+        const LOX_LH2_ISP_FIT_MAX_ERROR: f64 = 0.016;
         let ratio = mean_ratio("lox-lh2", LossFactors::DEFAULT);
-        assert!((ratio - 1.0).abs() < 0.006, "{ratio}");
+        assert!((ratio - 1.0).abs() < LOX_LH2_ISP_FIT_MAX_ERROR, "{ratio}");
         assert_eq!(LossFactors::builtin("lox-lh2"), LossFactors::DEFAULT);
     }
 }

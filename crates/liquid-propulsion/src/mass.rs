@@ -7,14 +7,19 @@
 //!   `V_c = L* A_t` (characteristic length per pair, the ranges of Sutton & Biblarz 8th ed. ch. 8
 //!   and Humble et al. 1995 ch. 4: LOX/RP-1 1.0-1.3 m, LOX/LH2 0.76-1.0 m), the
 //!   contraction ratio `eps_c = 8.0 D_t^-0.6 + 1.25` (`D_t` in cm, Humble et al. ch. 4,
-//!   a fit to flown chambers), a 30 deg convergent; a regeneratively cooled wall is a liner
-//!   and a structural jacket, each of thickness `t = max(t_min, SF p r / sigma)` (thin-wall
-//!   hoop stress) at the coolant (feed) pressure; the injector a clamped flat plate
+//!   a fit to flown chambers), a 30 deg convergent. The regeneratively cooled wall is a
+//!   milled-channel liner and a structural jacket (Huzel & Huang 1992 ch. 4, channel-wall
+//!   construction): areal mass `rho_l (t_l + f_rib h_ch) + rho_j t_j`, the hot-wall liner
+//!   `t_l`, the ribs (share `f_rib` of the channel depth `h_ch`), and the jacket of thickness
+//!   `t_j = max(t_min, SF p_cool r / sigma)` (thin-wall hoop stress at the coolant, i.e.
+//!   pump discharge, pressure). The injector is a clamped flat plate
 //!   `t = r sqrt(3 SF p / (4 sigma))` (Roark, *Formulas for Stress and Strain*, clamped
 //!   circular plate under uniform load) under a hemispherical manifold dome.
-//! - **Nozzle** (throat to exit): an 80 % bell of the length of a 15 deg cone, two walls of
-//!   minimum gauge up to area ratio [`MassSettings::regenerative_area_ratio`] and one beyond
-//!   (the radiation- or dump-cooled extension of Huzel & Huang ch. 4).
+//! - **Nozzle** (throat to exit): an 80 % bell of the length of a 15 deg cone, the cooled
+//!   wall (liner, ribs, a jacket of minimum gauge: the gas pressure downstream of the
+//!   throat is a few percent of `p_c`) up to area ratio
+//!   [`MassSettings::regenerative_area_ratio`] and one wall of minimum gauge beyond (the radiation- or dump-cooled extension of Huzel & Huang
+//!   ch. 4).
 //! - **Turbopump** (or electric pump): per pump, Humble et al.'s (ch. 5) `m = A tau^B`,
 //!   `A = 1.5`, `B = 0.6`, shaft torque `tau = P / omega`, the shaft speed from the
 //!   stage specific speed `omega = N_s (g H_stage)^(3/4) / sqrt(Q)` with the head split
@@ -22,15 +27,23 @@
 //!   motor and inverter at their specific powers.
 //! - **Gas generator / preburner**: a chamber shell and injector (the thrust-chamber
 //!   relations) for the turbine flow at the turbine-gas c*.
-//! - **Valves and lines**: per propellant a line at [`MassSettings::line_velocity_m_s`]
+//! - **Valves**: Schlingloff's relation (H. Schlingloff, *Astronautische Raketentechnik*,
+//!   2005, as quoted by Mota, Coelho et al., "Modeling and analysis of a LOX/ethanol liquid
+//!   rocket engine", *J. Aerosp. Technol. Manag.* 10, e3318, 2018, eq. 21):
+//!   `m_v = 0.02 (F p_c)^0.71` kg, `F` in kN, `p_c` in bar.
+//! - **Feed lines**: per propellant a line at [`MassSettings::line_velocity_m_s`]
 //!   (Humble et al. ch. 5: 10-15 m/s in engine feed lines) of a length of twice the
-//!   chamber, and a main valve whose body is a spherical pressure shell of twice the line
-//!   diameter (this project's relation; no published one found).
+//!   chamber, hoop-stress wall at the feed pressure.
+//! - **Accessories** (igniters, controller, harness, instrumentation, brackets, heat
+//!   shields, purge lines): Schlingloff's (2005, same source) factor 1.34 on the sum of the
+//!   components above, reported as its own component `0.34 sum`; his model is one of
+//!   pump-fed engines, so a pressure-fed engine takes none.
 //! - **Gimbal**: Akin's relation (ENAE 791 *Mass Estimating Relations*, after Rohrschneider
-//!   2002) `m = 237.8 (F / p_c)^0.9375` kg, `F` in N, `p_c` in Pa.
+//!   2002) `m = 237.8 (F / p_c)^0.9375` kg, `F` in N, `p_c` in Pa (outside the accessories
+//!   factor; the launcher sizing counts it with the thrust-vector control).
 //!
-//! Not modelled: controller, igniters, harness, heat shields, brackets (a source of
-//! under-prediction, measured by the `engine_masses` validation suite).
+//! Validity: the propulsion range (chamber pressure 5-250 bar, area ratio to about 300);
+//! measured against 18 flown engines by the `engine_masses` validation suite.
 
 use crate::PropulsionError;
 use crate::power::{PowerBalance, Pump, TurbineGas};
@@ -52,8 +65,19 @@ pub struct MassSettings {
     pub safety_factor: f64,
     /// Minimum wall gauge, m (machining and brazing limit): 1 mm.
     pub min_wall_thickness_m: f64,
-    /// Area ratio up to which the nozzle is regeneratively cooled (double wall): 10.
+    /// Area ratio up to which the nozzle is regeneratively cooled (channel wall): 10.
     pub regenerative_area_ratio: f64,
+    /// Density of the cooled liner, kg/m^3: copper alloy (NARloy-Z, CuCrZr), 8900.
+    pub liner_density_kg_m3: f64,
+    /// Hot-wall thickness of the cooled liner, m (Huzel & Huang ch. 4: 0.6-1.5 mm): 1 mm.
+    pub liner_thickness_m: f64,
+    /// Cooling-channel depth, m (Huzel & Huang ch. 4; the SSME main chamber's channels are
+    /// 2.5-6 mm deep): 3 mm.
+    pub channel_depth_m: f64,
+    /// Share of the channel pitch taken by the ribs between channels: 0.5.
+    pub rib_fraction: f64,
+    /// Factor on the sum of the components for the accessories (Schlingloff 2005): 1.34.
+    pub accessories_factor: f64,
     /// Turbopump mass coefficient `A` of `m = A tau^B` (Humble et al. ch. 5): 1.5.
     pub turbopump_coefficient: f64,
     /// Turbopump mass exponent `B` (Humble et al. ch. 5): 0.6.
@@ -80,6 +104,11 @@ impl MassSettings {
         safety_factor: 1.5,
         min_wall_thickness_m: 1e-3,
         regenerative_area_ratio: 10.0,
+        liner_density_kg_m3: 8900.0,
+        liner_thickness_m: 1e-3,
+        channel_depth_m: 3e-3,
+        rib_fraction: 0.5,
+        accessories_factor: 1.34,
         turbopump_coefficient: 1.5,
         turbopump_exponent: 0.6,
         pump_specific_speed: 0.55,
@@ -105,6 +134,11 @@ impl MassSettings {
             1.0,
             1e3,
         )?;
+        in_range("liner_density_kg_m3", self.liner_density_kg_m3, 500.0, 25e3)?;
+        in_range("liner_thickness_m", self.liner_thickness_m, 1e-5, 0.05)?;
+        in_range("channel_depth_m", self.channel_depth_m, 0.0, 0.05)?;
+        in_range("rib_fraction", self.rib_fraction, 0.0, 1.0)?;
+        in_range("accessories_factor", self.accessories_factor, 1.0, 3.0)?;
         positive("turbopump_coefficient", self.turbopump_coefficient)?;
         in_range("turbopump_exponent", self.turbopump_exponent, 0.1, 1.5)?;
         in_range("pump_specific_speed", self.pump_specific_speed, 0.01, 10.0)?;
@@ -142,6 +176,8 @@ pub struct EngineMass {
     pub gas_generator_kg: f64,
     /// Main valves and feed lines, kg.
     pub valves_lines_kg: f64,
+    /// Accessories (igniters, controller, harness, instrumentation, brackets), kg.
+    pub accessories_kg: f64,
     /// Gimbal, kg.
     pub gimbal_kg: f64,
     /// Shaft speed of the fastest pump, rad/s (0 when pressure-fed).
@@ -158,6 +194,7 @@ impl EngineMass {
             + self.motor_kg
             + self.gas_generator_kg
             + self.valves_lines_kg
+            + self.accessories_kg
             + self.gimbal_kg
     }
 }
@@ -177,23 +214,32 @@ fn wall(s: &MassSettings, p: f64, r: f64) -> f64 {
     (s.safety_factor * p * r / s.wall_stress_pa).max(s.min_wall_thickness_m)
 }
 
+/// Areal mass of a regeneratively cooled wall of radius `r` at coolant pressure `p_cool`,
+/// `rho_l (t_l + f_rib h_ch) + rho_j max(t_min, SF p r / sigma)`, kg/m^2.
+fn cooled_wall_kg_m2(s: &MassSettings, p_cool: f64, r: f64) -> f64 {
+    s.liner_density_kg_m3 * (s.liner_thickness_m + s.rib_fraction * s.channel_depth_m)
+        + s.wall_density_kg_m3 * wall(s, p_cool, r)
+}
+
+/// Chamber radius for throat radius `r_t` from Humble's contraction ratio
+/// `eps_c = 8.0 D_t^-0.6 + 1.25` (`D_t` in cm), m.
+fn chamber_radius_m(r_t: f64) -> f64 {
+    r_t * (8.0 * (200.0 * r_t).powf(-0.6) + 1.25).sqrt()
+}
+
 /// Chamber (cylinder + 30 deg convergent, liner and jacket) and injector (flat plate and
 /// dome) masses for throat area `a_t`, chamber pressure `pc`, feed pressure `p_feed`, kg.
 fn chamber_and_injector(s: &MassSettings, l_star: f64, a_t: f64, p_feed: f64) -> (f64, f64, f64) {
     let r_t = (a_t / PI).sqrt();
-    let d_t_cm = 200.0 * r_t;
-    let contraction = 8.0 * d_t_cm.powf(-0.6) + 1.25;
-    let r_c = r_t * contraction.sqrt();
+    let r_c = chamber_radius_m(r_t);
     let tan30 = (30f64).to_radians().tan();
     let l_conv = (r_c - r_t) / tan30;
     let v_conv = PI / 3.0 * l_conv * (r_c * r_c + r_c * r_t + r_t * r_t);
     let l_cyl = ((l_star * a_t - v_conv) / (PI * r_c * r_c)).max(0.0);
     let rho = s.wall_density_kg_m3;
-    let t_c = wall(s, p_feed, r_c);
     let slant = l_conv / (30f64).to_radians().cos();
     let area = 2.0 * PI * r_c * l_cyl + PI * (r_c + r_t) * slant;
-    // Liner and structural jacket.
-    let chamber = rho * 2.0 * t_c * area;
+    let chamber = cooled_wall_kg_m2(s, p_feed, r_c) * area;
     let plate = r_c * (3.0 * s.safety_factor * p_feed / (4.0 * s.wall_stress_pa)).sqrt();
     let dome = wall(s, p_feed, r_c) / 2.0;
     let injector =
@@ -249,8 +295,10 @@ pub fn engine_mass(
     let eps = design.area_ratio;
     let eps_regen = eps.min(s.regenerative_area_ratio);
     let t = s.min_wall_thickness_m;
-    let nozzle_kg =
-        rho * t * (2.0 * cone_area(eps_regen) + (cone_area(eps) - cone_area(eps_regen)));
+    // Downstream of the throat the gas pressure is a few percent of p_c and the coolant
+    // runs in tubes or channels of small span: the jacket is of minimum gauge.
+    let nozzle_kg = cooled_wall_kg_m2(s, 0.0, r_t) * cone_area(eps_regen)
+        + rho * t * (cone_area(eps) - cone_area(eps_regen));
     let (pumps_kg, max_shaft_speed_rad_s, shaft_w) =
         pumps(s, q, [power.oxidiser_pump, power.fuel_pump]);
     let motor_kg = power.electric_power_per_flow_j_kg.map_or(0.0, |e| {
@@ -277,19 +325,31 @@ pub fn engine_mass(
         }
         _ => 0.0,
     };
-    // Valves and lines, one of each per propellant.
+    // Valves (Schlingloff, F in kN and p_c in bar) and one line per propellant.
+    let mut valves_lines_kg = 0.02 * (design.thrust_vac_n * 1e-3 * pc * 1e-5).powf(0.71);
     let w_ox = design.mixture_ratio / (1.0 + design.mixture_ratio);
-    let mut valves_lines_kg = 0.0;
     for (share, density) in [
         (w_ox, pair.oxidizer.density_kg_m3),
         (1.0 - w_ox, pair.fuel.density_kg_m3),
     ] {
         let d = (4.0 * q * share / (density * PI * s.line_velocity_m_s)).sqrt();
-        let line = rho * PI * d * wall(s, feed, 0.5 * d) * 2.0 * chamber_length;
-        // A sphere of radius d: hoop thickness p r / (2 sigma).
-        let valve = rho * 4.0 * PI * d * d * wall(s, 0.5 * feed, d);
-        valves_lines_kg += line + valve;
+        valves_lines_kg += rho * PI * d * wall(s, feed, 0.5 * d) * 2.0 * chamber_length;
     }
+    // Schlingloff's factor is that of pump-fed engines; a pressure-fed engine has no
+    // turbomachinery controls, gas-generator igniter or pump purges.
+    let factor = if power.cycle.is_pump_fed() {
+        s.accessories_factor
+    } else {
+        1.0
+    };
+    let accessories_kg = (factor - 1.0)
+        * (chamber_kg
+            + injector_kg
+            + nozzle_kg
+            + pumps_kg
+            + motor_kg
+            + gas_generator_kg
+            + valves_lines_kg);
     let gimbal_kg = 237.8 * (design.thrust_vac_n / pc).powf(0.9375);
     Ok(EngineMass {
         chamber_kg,
@@ -299,6 +359,7 @@ pub fn engine_mass(
         motor_kg,
         gas_generator_kg,
         valves_lines_kg,
+        accessories_kg,
         gimbal_kg,
         max_shaft_speed_rad_s,
     })
@@ -355,8 +416,14 @@ mod tests {
         // Akin's gimbal, 237.8 (F/pc)^0.9375.
         let g = 237.8 * (200e3_f64 / 30e5).powf(0.9375);
         approx::assert_relative_eq!(lo.gimbal_kg, g, max_relative = 1e-12);
+        // Schlingloff's valves, 0.02 (F p_c)^0.71 with F in kN and p_c in bar, are part of
+        // the valves and lines; the accessories are 0.34 of the components but the gimbal.
+        assert!(lo.valves_lines_kg > 0.02 * (200.0_f64 * 30.0).powf(0.71));
+        let parts = lo.total_kg() - lo.gimbal_kg - lo.accessories_kg;
+        approx::assert_relative_eq!(lo.accessories_kg, 0.34 * parts, max_relative = 1e-12);
         // A pressure-fed engine has no pumps and no gas generator.
         let pf = designed("lox-rp1", Cycle::PressureFed, 10e5, 30e3).expect("pf");
         assert_eq!(pf.pumps_kg + pf.gas_generator_kg + pf.motor_kg, 0.0);
+        assert_eq!(pf.accessories_kg, 0.0);
     }
 }

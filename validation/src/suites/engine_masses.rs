@@ -77,6 +77,7 @@ impl Suite for EngineMasses {
             json.insert("pumps_kg".into(), m.pumps_kg.into());
             json.insert("gas_generator_kg".into(), m.gas_generator_kg.into());
             json.insert("valves_lines_kg".into(), m.valves_lines_kg.into());
+            json.insert("accessories_kg".into(), m.accessories_kg.into());
             json.insert("gimbal_kg".into(), m.gimbal_kg.into());
             json.insert(
                 "turbine_flow_fraction".into(),

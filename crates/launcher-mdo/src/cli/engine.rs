@@ -205,6 +205,7 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
                     "motor_inverter": m.motor_kg,
                     "gas_generator": m.gas_generator_kg,
                     "valves_lines": m.valves_lines_kg,
+                    "accessories": m.accessories_kg,
                     "gimbal": m.gimbal_kg,
                 }),
             );
