@@ -100,7 +100,7 @@ fn variant(
 ) -> Result<Cascade, Box<dyn std::error::Error>> {
     let mut inputs = cascade.inputs().clone();
     if let Some(c) = kv.get("cycle") {
-        inputs.cycle = c.parse().map_err(|e: UnknownCycle| e.to_string())?;
+        inputs.cycles = vec![c.parse().map_err(|e: UnknownCycle| e.to_string())?];
     }
     if kv.get("losses").is_some_and(|l| l == "ideal") {
         inputs.models = inputs

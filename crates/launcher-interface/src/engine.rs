@@ -264,6 +264,49 @@ impl TryFrom<EngineDesignFile> for EngineDesign {
     }
 }
 
+/// The component masses of one engine, kg, as the propulsion block builds them
+/// (`liquid_propulsion::mass::engine_mass`) and the sizing block reads them.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct EngineMass {
+    /// Combustion chamber and convergent walls, kg.
+    pub chamber_kg: f64,
+    /// Injector plate and manifold dome, kg.
+    pub injector_kg: f64,
+    /// Nozzle from the throat to the exit, kg.
+    pub nozzle_kg: f64,
+    /// Turbopumps, or the pumps of an electric-pump engine, kg.
+    pub pumps_kg: f64,
+    /// Electric motors and inverters of an electric-pump engine, kg.
+    pub motor_kg: f64,
+    /// Gas generator or preburner, kg.
+    pub gas_generator_kg: f64,
+    /// Main valves and feed lines, kg.
+    pub valves_lines_kg: f64,
+    /// Accessories (igniters, controller, harness, instrumentation, brackets), kg.
+    pub accessories_kg: f64,
+    /// Gimbal, kg.
+    pub gimbal_kg: f64,
+    /// Shaft speed of the fastest pump, rad/s (0 when pressure-fed).
+    pub max_shaft_speed_rad_s: f64,
+    /// Shaft power of all pumps, W (0 when pressure-fed): what an electric pump's battery feeds.
+    pub pump_power_w: f64,
+}
+
+impl EngineMass {
+    /// Dry mass of the engine (without batteries), the sum of the components, kg.
+    pub fn total_kg(&self) -> f64 {
+        self.chamber_kg
+            + self.injector_kg
+            + self.nozzle_kg
+            + self.pumps_kg
+            + self.motor_kg
+            + self.gas_generator_kg
+            + self.valves_lines_kg
+            + self.accessories_kg
+            + self.gimbal_kg
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -37,4 +37,6 @@ pub mod constants;
 pub mod engine;
 
 pub use constants::{G0_M_S2, SEA_LEVEL_PRESSURE_PA};
-pub use engine::{EngineDesign, EngineDesignError, EngineDesignInputs, thrust_at_ambient_n};
+pub use engine::{
+    EngineDesign, EngineDesignError, EngineDesignInputs, EngineMass, thrust_at_ambient_n,
+};

@@ -89,12 +89,13 @@ impl Cascade {
         let layout = Layout::of(mission);
         let space = design_space(mission)?;
         let props: Vec<&str> = (0..layout.stages).map(|k| mission.propellant(k)).collect();
-        let inputs = BuildInputs::try_new(
+        let mut inputs = BuildInputs::try_new(
             &props,
             &mission.launcher.tank_material,
             mission.payload.mass_kg,
             mission.payload.density_kg_m3,
         )?;
+        inputs.cycles = (0..layout.stages).map(|k| mission.cycle(k)).collect();
         let site = mission.launch_site()?;
         let ascent = ascent_mission_with(
             &site,

@@ -63,7 +63,57 @@ pub struct Mission {
     /// Insertion guidance and integration of the flights (docs/mission-file.md `[flight]`).
     #[serde(default)]
     pub flight: FlightSettings,
+    /// Per-stage choices of stage 1 (`[stage1]`, optional).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stage1: Option<StageOptions>,
+    /// `[stage2]`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stage2: Option<StageOptions>,
+    /// `[stage3]`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stage3: Option<StageOptions>,
+    /// `[stage4]`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stage4: Option<StageOptions>,
+    /// `[stage5]`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stage5: Option<StageOptions>,
 }
+
+/// A `[stageN]` table: choices of one stage.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct StageOptions {
+    /// The engine's power cycle (default `gas-generator`).
+    pub cycle: CycleKey,
+}
+
+/// `stageN.cycle`: a power cycle, or `auto` ([`Mission::cycle`]'s rule).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CycleKey {
+    /// Gas generator (the default).
+    #[default]
+    GasGenerator,
+    /// Staged combustion.
+    StagedCombustion,
+    /// Closed expander (LOX/LH2, LOX/CH4 only).
+    Expander,
+    /// Pressure-fed.
+    PressureFed,
+    /// Electric pump (battery).
+    ElectricPump,
+    /// Tap-off.
+    TapOff,
+    /// Chosen by the stage's chamber-pressure bounds ([`AUTO_PRESSURE_FED_MAX_PC_BAR`]).
+    Auto,
+}
+
+/// Largest chamber-pressure upper bound, bar, at which `auto` makes a stage pressure-fed:
+/// the flown pressure-fed engines run far below it (Kestrel 9.3 bar, AJ10-118K 8.6 bar), and
+/// a pressure-fed stage's tank walls grow with the chamber pressure; above it `auto` is
+/// the gas generator.
+pub const AUTO_PRESSURE_FED_MAX_PC_BAR: f64 = 25.0;
 
 /// The `[flight]` table: how the last stage is guided into orbit and how the flight is
 /// integrated.
@@ -396,6 +446,47 @@ impl Mission {
         if p.len() == 1 { &p[0] } else { &p[stage] }
     }
 
+    /// The `[stageN]` table of stage `k` (0-based), if given.
+    fn stage_options(&self, k: usize) -> Option<StageOptions> {
+        [
+            self.stage1,
+            self.stage2,
+            self.stage3,
+            self.stage4,
+            self.stage5,
+        ]
+        .get(k)
+        .copied()
+        .flatten()
+    }
+
+    /// Power cycle of stage `k` (0-based): the `[stageN] cycle`, default gas generator;
+    /// `auto` is pressure-fed when the stage's chamber-pressure upper bound is at most
+    /// [`AUTO_PRESSURE_FED_MAX_PC_BAR`], else the gas generator.
+    pub fn cycle(&self, k: usize) -> liquid_propulsion::Cycle {
+        use liquid_propulsion::Cycle;
+        match self.stage_options(k).unwrap_or_default().cycle {
+            CycleKey::GasGenerator => Cycle::GasGenerator,
+            CycleKey::StagedCombustion => Cycle::StagedCombustion,
+            CycleKey::Expander => Cycle::Expander,
+            CycleKey::PressureFed => Cycle::PressureFed,
+            CycleKey::ElectricPump => Cycle::ElectricPump,
+            CycleKey::TapOff => Cycle::TapOff,
+            CycleKey::Auto => {
+                let pc_max = self
+                    .bounds
+                    .chamber_pressure_bar
+                    .get(k)
+                    .map_or(f64::INFINITY, |b| b[1]);
+                if pc_max <= AUTO_PRESSURE_FED_MAX_PC_BAR {
+                    Cycle::PressureFed
+                } else {
+                    Cycle::GasGenerator
+                }
+            }
+        }
+    }
+
     /// Checks every value against its range, naming the key of the first bad one.
     pub fn validate(&self) -> Result<(), MissionError> {
         let [h_lo, h_hi] = TARGET_ALTITUDE_RANGE_KM;
@@ -437,6 +528,25 @@ impl Mission {
                 "launcher.propellants",
                 format!("unknown pair '{bad}' (known: {})", PROPELLANTS.join(", ")),
             ));
+        }
+        for k in 0..5 {
+            let key = format!("stage{}", k + 1);
+            if self.stage_options(k).is_some() && k >= n {
+                return Err(invalid(
+                    key,
+                    format!("a {n}-stage launcher has no such stage"),
+                ));
+            }
+            let fuel = self.propellant(k.min(n - 1));
+            if k < n
+                && self.cycle(k) == liquid_propulsion::Cycle::Expander
+                && !matches!(fuel, "lox-lh2" | "lox-ch4")
+            {
+                return Err(invalid(
+                    format!("{key}.cycle"),
+                    format!("expander needs a cryogenic fuel (lox-lh2 or lox-ch4), not {fuel}"),
+                ));
+            }
         }
         check_positive(
             "launcher.fairing_separation_heat_flux_w_m2",

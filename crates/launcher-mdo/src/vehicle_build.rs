@@ -15,6 +15,15 @@
 //! Each stage's engine is the propulsion block's [`EngineDesign`] record; the sizing builds
 //! the chamber and the bell around its throat and exit, and the trajectory, the
 //! aerodynamics and the nozzle-exit constraint read the same record's exit area.
+//!
+//! Each stage has its own power cycle ([`BuildInputs::cycles`], default gas generator on
+//! every stage). With [`EngineMassModel::Components`] (the default) the engine mass is the
+//! propulsion block's component mass ([`liquid_propulsion::mass`], from the chamber
+//! pressure and the cycle's power balance), handed to the sizing in the
+//! [`launcher_interface::EngineMass`] record; the cycle also sets the feed: a pressure-fed
+//! stage's tanks are held at the power balance's tank pressure (so their walls and the
+//! pressurant grow with the chamber pressure), an electric-pump stage carries the battery
+//! of the record's pump power (sizing's battery relation).
 
 use crate::design::Design;
 use launcher_interface::{EngineDesign, G0_M_S2, SEA_LEVEL_PRESSURE_PA};
@@ -22,9 +31,10 @@ use launcher_sizing::{
     Breakdown, EngineSpec, Feed, LauncherSpec, Margins, Material, PropellantData, SizingError,
     StageSpec, SubsystemSettings, TankSettings, UpperStructureSpec, size_launcher,
 };
+use liquid_propulsion::mass::{MassSettings, engine_mass};
 use liquid_propulsion::{
-    EngineCycle, EngineInputs, EnginePerformance, Propellant, PropulsionError, PropulsionModel,
-    Sizing, SurfaceModel,
+    Cycle, EngineInputs, EnginePerformance, Propellant, PropulsionError, PropulsionModel, Sizing,
+    SurfaceModel,
 };
 /// Relative change of every stage's thrust below which the coupling has converged.
 pub const TW_TOLERANCE: f64 = 1e-6;
@@ -61,6 +71,22 @@ pub enum BuildError {
     Setup(String),
 }
 
+/// Which mass each stage's engine is given.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum EngineMassModel {
+    /// The propulsion block's component mass, depending on chamber pressure and cycle (default).
+    #[default]
+    Components,
+    /// The thrust regressions of `launcher_sizing::engine` (Humble's F/W, Akin's), kept for
+    /// comparison: they do not depend on the chamber pressure.
+    Relations,
+}
+
+/// The cycle every stage takes unless the mission names one: the gas generator, the cycle of
+/// the first stages of small launchers (Merlin 1C, and the one that closes over the whole
+/// chamber-pressure range with every built-in pair; docs/models/propulsion.md).
+pub const DEFAULT_CYCLE: Cycle = Cycle::GasGenerator;
+
 /// The fixed per-mission inputs of the two blocks.
 #[derive(Debug, Clone)]
 pub struct BuildInputs {
@@ -70,8 +96,11 @@ pub struct BuildInputs {
     pub tanks: TankSettings,
     /// Upper structure (payload and its envelope).
     pub upper: UpperStructureSpec,
-    /// Power cycle of every engine (default staged combustion: no turbine flow dumped).
-    pub cycle: EngineCycle,
+    /// Power cycle of each stage's engine, bottom first (default [`DEFAULT_CYCLE`]); a stage
+    /// beyond the list takes the last entry.
+    pub cycles: Vec<Cycle>,
+    /// Engine mass model (default the component mass).
+    pub engine_mass: EngineMassModel,
     /// Length and dry-mass margins of every stage (default: the thesis's +10 % / +5 %).
     pub margins: Margins,
 }
@@ -149,9 +178,19 @@ impl BuildInputs {
                 ..TankSettings::default()
             },
             upper: UpperStructureSpec::with_payload(payload_mass_kg, payload_density_kg_m3),
-            cycle: EngineCycle::default(),
+            cycles: vec![DEFAULT_CYCLE; propellants.len().max(1)],
+            engine_mass: EngineMassModel::default(),
             margins: Margins::default(),
         })
+    }
+
+    /// The power cycle of stage `k` (0-based).
+    pub fn cycle(&self, k: usize) -> Cycle {
+        self.cycles
+            .get(k)
+            .or(self.cycles.last())
+            .copied()
+            .unwrap_or(DEFAULT_CYCLE)
     }
 
     /// Propulsion, then sizing with the `(T/W)` fixed point, for `design`.
@@ -168,7 +207,7 @@ impl BuildInputs {
             .map(|(k, (s, m))| {
                 m.performance(
                     &EngineInputs::with_exit_pressure(s.chamber_pressure_pa, s.exit_pressure_pa)
-                        .with_cycle(self.cycle),
+                        .with_cycle(self.cycle(k)),
                 )
                 .map_err(|source| BuildError::Propulsion {
                     stage: k + 1,
@@ -265,6 +304,28 @@ impl BuildInputs {
                             source,
                         })?;
                 let pair = m.pair();
+                let stage_err = |source| BuildError::Propulsion {
+                    stage: k + 1,
+                    source,
+                };
+                let components = match (self.engine_mass, &p.power) {
+                    (EngineMassModel::Components, Some(power)) => Some(
+                        engine_mass(&design, pair, power, &MassSettings::DEFAULT)
+                            .map_err(stage_err)?,
+                    ),
+                    _ => None,
+                };
+                let cycle = self.cycle(k);
+                let mut tanks = self.tanks.clone();
+                let feed = if cycle.is_pump_fed() {
+                    Feed::Pump
+                } else {
+                    // The power balance's tank pressure, p_c (1 + dp_inj + dp_vl).
+                    let p_tank = p.power.map(|b| b.tank_pressure_pa);
+                    tanks.oxidizer_pressure_pa = tanks.oxidizer_pressure_pa.or(p_tank);
+                    tanks.fuel_pressure_pa = tanks.fuel_pressure_pa.or(p_tank);
+                    Feed::Pressure
+                };
                 Ok(StageSpec {
                     name: format!("stage {}", k + 1),
                     oxidizer: propellant_data(&pair.oxidizer),
@@ -274,11 +335,12 @@ impl BuildInputs {
                     engine: EngineSpec {
                         n_engines: 1,
                         design,
-                        feed: Feed::Pump,
+                        feed,
                         chamber: Default::default(),
                         mass_kg: None,
+                        components,
                     },
-                    tanks: self.tanks.clone(),
+                    tanks,
                     margins: self.margins,
                     carries_avionics: false,
                     mass_above_kg: 0.0,
@@ -286,6 +348,7 @@ impl BuildInputs {
                     // control on the top stage (docs/models/sizing.md, per-stage flags).
                     subsystems: SubsystemSettings {
                         reaction_control: k + 1 == n_stages,
+                        electric_pumps: cycle == Cycle::ElectricPump,
                         ..SubsystemSettings::default()
                     },
                 })

@@ -1,5 +1,14 @@
 //! Engine: mass from thrust and area ratio, length from chamber and bell, turbopump power.
 //!
+//! Mass, in order of precedence: a known mass (`EngineSpec::mass_kg`, split like the
+//! relation below); else the propulsion block's component masses
+//! (`EngineSpec::components`, [`launcher_interface::EngineMass`], built by
+//! `liquid_propulsion::mass` from the chamber pressure and the cycle's power balance), read
+//! as they are, never re-derived: the nozzle is its nozzle, the core everything else but the
+//! gimbal, which the engine bay counts with the thrust-vector control
+//! ([`crate::thrust_structure::gimbal_mass_kg`]); the pump power is the record's; else the
+//! regressions below (the comparison option).
+//!
 //! Mass of a pump-fed engine: the thrust-to-weight regression of Humble, Henry & Larson,
 //! *Space Propulsion Analysis and Design* (1995), for pump-fed launch-vehicle engines,
 //! `F / (g0 M) = 25.2 log10(F) - 80.7` with the vacuum thrust `F` in N (built engines from
@@ -96,11 +105,17 @@ pub fn size(
         spec.chamber.bell_fraction,
     );
     let (rel_core, rel_nozzle) = relation_mass_kg(d.thrust_vac_n, d.area_ratio, spec.feed);
-    let scale = spec.mass_kg.map_or(1.0, |m| m / (rel_core + rel_nozzle));
-    let (core, nozzle_mass) = (scale * rel_core, scale * rel_nozzle);
-    let power = match spec.feed {
-        Feed::Pressure => 0.0,
-        Feed::Pump => {
+    let (core, nozzle_mass) = match (spec.mass_kg, &spec.components) {
+        (None, Some(c)) => (c.total_kg() - c.nozzle_kg - c.gimbal_kg, c.nozzle_kg),
+        _ => {
+            let scale = spec.mass_kg.map_or(1.0, |m| m / (rel_core + rel_nozzle));
+            (scale * rel_core, scale * rel_nozzle)
+        }
+    };
+    let power = match (spec.feed, &spec.components) {
+        (Feed::Pressure, _) => 0.0,
+        (Feed::Pump, Some(c)) => c.pump_power_w,
+        (Feed::Pump, None) => {
             let m_ox = d.mass_flow_kg_s * mixture_ratio / (1.0 + mixture_ratio);
             let m_f = d.mass_flow_kg_s - m_ox;
             turbopump::pump_power_w(m_ox, rho_ox, p_tank_ox, d.chamber_pressure_pa)

@@ -38,7 +38,7 @@
 //! let stage = StageSpec {
 //!     name: "first stage".into(), oxidizer: lox, fuel: ch4,
 //!     propellant_mass_kg: 8500.0, diameter_m: 1.35,
-//!     engine: EngineSpec { n_engines: 1, design, feed: Feed::Pump, chamber: Default::default(), mass_kg: None },
+//!     engine: EngineSpec { n_engines: 1, design, feed: Feed::Pump, chamber: Default::default(), mass_kg: None, components: None },
 //!     tanks: Default::default(), margins: Margins::default(), carries_avionics: true, mass_above_kg: 1500.0,
 //!     subsystems: Default::default(),
 //! };

@@ -8,7 +8,7 @@
 use crate::dome::DomeShape;
 use crate::error::{SizingError, in_range, non_negative, positive};
 use crate::material::{Material, SafetyFactors};
-use launcher_interface::EngineDesign;
+use launcher_interface::{EngineDesign, EngineMass};
 use serde::{Deserialize, Serialize};
 
 /// One liquid propellant component as plain data (no dependency on a propulsion crate).
@@ -95,6 +95,12 @@ pub struct EngineSpec {
     /// in the proportions of that relation.
     #[serde(default)]
     pub mass_kg: Option<f64>,
+    /// Component masses of one engine from the propulsion block (thrust chamber, nozzle,
+    /// pumps, valves, accessories, gimbal; [`launcher_interface::EngineMass`]); when given
+    /// and `mass_kg` is not, they are the engine's mass and its pump power (see
+    /// [`crate::engine`]); `None` uses the relations.
+    #[serde(default)]
+    pub components: Option<EngineMass>,
 }
 
 impl EngineSpec {
@@ -118,6 +124,11 @@ impl EngineSpec {
         in_range("mixture_ratio", d.mixture_ratio, 0.1, 20.0)?;
         if let Some(m) = self.mass_kg {
             positive("engine_mass_kg", m)?;
+        }
+        if let Some(c) = &self.components {
+            positive("engine_components_kg", c.total_kg() - c.gimbal_kg)?;
+            positive("engine_nozzle_kg", c.nozzle_kg)?;
+            in_range("engine_pump_power_w", c.pump_power_w, 0.0, 1e12)?;
         }
         let c = &self.chamber;
         in_range("l_star_m", c.l_star_m, 0.2, 5.0)?;

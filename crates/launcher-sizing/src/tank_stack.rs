@@ -350,6 +350,7 @@ mod tests {
                 feed: Feed::Pump,
                 chamber: Default::default(),
                 mass_kg: None,
+                components: None,
             },
             tanks: TankSettings::default(),
             margins: Margins::NONE,

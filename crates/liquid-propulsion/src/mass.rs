@@ -49,6 +49,7 @@ use crate::PropulsionError;
 use crate::power::{PowerBalance, Pump, TurbineGas};
 use crate::propellant::PropellantPair;
 use crate::validate::{in_range, positive};
+pub use launcher_interface::EngineMass;
 use launcher_interface::{EngineDesign, G0_M_S2};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -156,46 +157,6 @@ impl MassSettings {
 impl Default for MassSettings {
     fn default() -> Self {
         Self::DEFAULT
-    }
-}
-
-/// The component masses of one engine, kg.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct EngineMass {
-    /// Combustion chamber and convergent walls, kg.
-    pub chamber_kg: f64,
-    /// Injector plate and manifold dome, kg.
-    pub injector_kg: f64,
-    /// Nozzle from the throat to the exit, kg.
-    pub nozzle_kg: f64,
-    /// Turbopumps, or the pumps of an electric-pump engine, kg.
-    pub pumps_kg: f64,
-    /// Electric motors and inverters of an electric-pump engine, kg.
-    pub motor_kg: f64,
-    /// Gas generator or preburner, kg.
-    pub gas_generator_kg: f64,
-    /// Main valves and feed lines, kg.
-    pub valves_lines_kg: f64,
-    /// Accessories (igniters, controller, harness, instrumentation, brackets), kg.
-    pub accessories_kg: f64,
-    /// Gimbal, kg.
-    pub gimbal_kg: f64,
-    /// Shaft speed of the fastest pump, rad/s (0 when pressure-fed).
-    pub max_shaft_speed_rad_s: f64,
-}
-
-impl EngineMass {
-    /// Dry mass of the engine (without batteries), the sum of the components, kg.
-    pub fn total_kg(&self) -> f64 {
-        self.chamber_kg
-            + self.injector_kg
-            + self.nozzle_kg
-            + self.pumps_kg
-            + self.motor_kg
-            + self.gas_generator_kg
-            + self.valves_lines_kg
-            + self.accessories_kg
-            + self.gimbal_kg
     }
 }
 
@@ -362,6 +323,7 @@ pub fn engine_mass(
         accessories_kg,
         gimbal_kg,
         max_shaft_speed_rad_s,
+        pump_power_w: shaft_w,
     })
 }
 

@@ -171,6 +171,7 @@ pub(crate) fn stage_spec(
                 EngineMass::Published => row.engine_mass_kg,
                 EngineMass::Relation => None,
             },
+            components: None,
         },
         tanks,
         margins,

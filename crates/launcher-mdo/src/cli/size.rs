@@ -204,6 +204,7 @@ fn stage_spec(s: &StageFile, key: &str) -> Result<StageSpec, CliError> {
             feed: s.feed,
             chamber: Default::default(),
             mass_kg: s.engine_mass_kg,
+            components: None,
         },
         tanks,
         margins: Margins {

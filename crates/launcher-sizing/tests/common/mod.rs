@@ -79,6 +79,7 @@ pub fn stage_with(name: &str, propellant_kg: f64, design: EngineDesign) -> Stage
             feed: Feed::Pump,
             chamber: Default::default(),
             mass_kg: None,
+            components: None,
         },
         tanks: Default::default(),
         margins: Margins::default(),
