@@ -37,7 +37,7 @@ impl Suite for EngineMasses {
         "engine_masses"
     }
     fn description(&self) -> &'static str {
-        "component engine mass (chamber, nozzle, pumps, gas generator, valves, gimbal) vs published dry masses"
+        "component engine mass (chamber, nozzle, pumps, gas generator, valves, accessories, gimbal) vs published dry masses"
     }
     fn default_file(&self) -> &'static str {
         "data/engine_masses.csv"

@@ -34,7 +34,7 @@ pub fn all() -> Vec<Box<dyn Suite>> {
 pub const NOT_YET_PASSING: &[(&str, &str)] = &[
     (
         "engine_masses",
-        "first run of the component engine mass (issue 16, thresholds 20 % mean / 45 % worst fixed before it): mean 48.1 % over 18 flown engines of 4 cycles, worst 66.6 % (HM7B); every engine but Kestrel (4.6 %) is predicted light, the small LOX/LH2 engines (RL10, HM7B, LE-5, Vinci) by 45-67 %: the 1 mm minimum-gauge walls, the turbopump relation and the unmodelled controller, igniters, harness and brackets leave about half of a real engine out",
+        "component engine mass (issue 16, thresholds 20 % mean / 45 % worst fixed before the first run): run 3, mean 33.1 % over 18 flown engines of 4 cycles, worst 57.4 % (RS-68, -57 %; first run 48.1 % / 66.6 %); 16 of 18 predicted light (nozzle construction, hot-gas manifolds, gauges of large engines missing), Merlin 1D +18 %, Kestrel +19 %; no constant fitted to the rows (docs/models/propulsion.md)",
     ),
     (
         "small_stages",
