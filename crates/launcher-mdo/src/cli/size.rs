@@ -209,6 +209,7 @@ fn stage_spec(s: &StageFile, key: &str) -> Result<StageSpec, CliError> {
                 ..ChamberSettings::default()
             },
             mass_kg: s.engine_mass_kg,
+            components: None,
         },
         tanks,
         margins: Margins {
