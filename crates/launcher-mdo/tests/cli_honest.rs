@@ -257,15 +257,80 @@ fn walk(dir: &Path) -> Vec<PathBuf> {
     out
 }
 
+/// Takes the OS lock of the output folder `dir` from this test process, as a running
+/// `optimize` or `sweep` holds it (the lock file `.lock` of docs: `run_guard`).
+fn hold_lock(dir: &Path) -> std::fs::File {
+    std::fs::create_dir_all(dir).unwrap();
+    let file = std::fs::File::options()
+        .create(true)
+        .truncate(false)
+        .write(true)
+        .open(dir.join(".lock"))
+        .unwrap();
+    file.try_lock().expect("the folder is free");
+    file
+}
+
 #[test]
-fn a_second_concurrent_run_into_one_folder_exits_2_at_once() {
+fn a_folder_locked_by_another_process_is_refused_at_once() {
+    let dir = scratch("lock-held");
+    let mission = dir.join("tiny.toml");
+    std::fs::write(&mission, TINY).unwrap();
+    let out = dir.join("run");
+    let lock = hold_lock(&out);
+    let started = std::time::Instant::now();
+    for extra in [&[][..], &["--force"], &["--resume"]] {
+        let mut args = vec!["optimize", s(&mission), "--out", s(&out), "--quiet"];
+        args.extend_from_slice(extra);
+        assert_one_line_error(&run(&args), "in use by another run");
+    }
+    // Refused before anything is written: no manifest, no checkpoint.
+    assert!(!out.join("run.json").exists() && !out.join("checkpoint.json").exists());
+    assert!(started.elapsed().as_secs() < 30);
+    // A sweep into a locked study folder is refused the same way.
+    let study = dir.join("study.toml");
+    std::fs::write(
+        &study,
+        format!(
+            "name = \"locked\"\nbase = \"{}\"\n[[axes]]\nkey = \"payload.mass_kg\"\nvalues = [130.0]\n",
+            s(&mission)
+        ),
+    )
+    .unwrap();
+    let sweep_dir = dir.join("sweep");
+    let sweep_lock = hold_lock(&sweep_dir);
+    assert_one_line_error(
+        &run(&["sweep", s(&study), "--out", s(&sweep_dir), "--quiet"]),
+        "in use by another run",
+    );
+    assert!(!sweep_dir.join("study-plan.json").exists());
+    // Released, the same runs go ahead.
+    drop((lock, sweep_lock));
+    assert!(matches!(
+        run(&[
+            "optimize",
+            s(&mission),
+            "--out",
+            s(&out),
+            "--threads",
+            "1",
+            "--quiet",
+            "--json"
+        ])
+        .status
+        .code(),
+        Some(0 | 3)
+    ));
+}
+
+#[test]
+fn a_second_concurrent_run_into_one_folder_exits_2_and_a_killed_run_leaves_no_lock() {
     let dir = scratch("lock");
     let mission = dir.join("long.toml");
-    // Long enough (about a second or more) to be running when the second one starts.
+    // Far longer than the test (8 x 20 000 evaluations): killed once the second run is refused.
     std::fs::write(
         &mission,
-        TINY.replace("max_generations = 6", "max_generations = 60")
-            .replace("population = 8", "population = 24"),
+        TINY.replace("max_generations = 6", "max_generations = 20000"),
     )
     .unwrap();
     let out = dir.join("run");
@@ -281,16 +346,15 @@ fn a_second_concurrent_run_into_one_folder_exits_2_at_once() {
             "--json",
         ])
         .stdout(Stdio::null())
-        .stderr(Stdio::piped())
+        .stderr(Stdio::null())
         .spawn()
         .unwrap();
     // The manifest is written after the lock is taken.
     let t0 = std::time::Instant::now();
     while !out.join("run.json").exists() {
-        assert!(t0.elapsed().as_secs() < 60, "the first run never started");
+        assert!(t0.elapsed().as_secs() < 120, "the first run never started");
         std::thread::sleep(std::time::Duration::from_millis(10));
     }
-    let started = std::time::Instant::now();
     let second = run(&[
         "optimize",
         s(&mission),
@@ -300,16 +364,16 @@ fn a_second_concurrent_run_into_one_folder_exits_2_at_once() {
         "--quiet",
         "--json",
     ]);
-    let still_running = first.try_wait().unwrap().is_none();
-    let status = first.wait().unwrap();
+    let first_still_running = first.try_wait().unwrap().is_none();
+    first.kill().unwrap();
+    first.wait().unwrap();
     assert!(
-        matches!(status.code(), Some(0 | 3)),
-        "first run: {status:?}"
+        first_still_running,
+        "the first run ended before the second one"
     );
-    if still_running {
-        assert_one_line_error(&second, "in use by another run");
-        assert!(started.elapsed().as_secs() < 30);
-    }
+    assert_one_line_error(&second, "in use by another run");
+    // The OS released the killed run's lock: the folder is free again.
+    drop(hold_lock(&out));
 }
 
 #[test]

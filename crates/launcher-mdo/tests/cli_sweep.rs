@@ -180,3 +180,220 @@ fn ground_track_reaches_the_inclination() {
             .is_array()
     );
 }
+
+#[test]
+fn a_sweep_with_a_case_that_is_not_a_solution_exits_3_with_the_report_written() {
+    let root = std::env::temp_dir().join(format!("launcher-mdo-sweep3-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&root);
+    std::fs::create_dir_all(&root).unwrap();
+    let base = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/missions/nominal.toml");
+    // 3 t of payload on at most 30 t of propellant: beyond any two-stage LOX/CH4 launcher
+    // (a payload fraction of 10 %, against the nominal's 1-2 %), and 16 evaluations.
+    let study = root.join("heavy.toml");
+    std::fs::write(
+        &study,
+        format!(
+            r#"
+name = "heavy"
+base = "{}"
+[set]
+"optimizer.method" = "genetic"
+"optimizer.population" = 8
+"optimizer.max_generations" = 2
+[[axes]]
+key = "payload.mass_kg"
+values = [3000.0]
+labels = ["m3000"]
+"#,
+            base.display()
+        ),
+    )
+    .unwrap();
+    let out = root.join("out");
+    let result = run(&[
+        "sweep",
+        study.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--threads",
+        "1",
+        "--quiet",
+        "--json",
+    ]);
+    assert_eq!(result.status.code(), Some(3));
+    let err = String::from_utf8_lossy(&result.stderr);
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(err.contains("case m3000:"), "{err}");
+    let doc = json(&result);
+    assert_eq!(doc["feasible"], false);
+    assert!(
+        doc["infeasible_reasons"][0]
+            .as_str()
+            .unwrap()
+            .starts_with("case m3000: ")
+    );
+    let report: serde_json::Value = serde_json::from_str(&read(&out.join("study.json"))).unwrap();
+    assert_eq!(report["cases"][0]["feasible"], false);
+    // sweep-merge of the folder judges the whole study the same way.
+    let merged = run(&["sweep-merge", out.to_str().unwrap(), "--json"]);
+    assert_eq!(merged.status.code(), Some(3));
+    let _ = std::fs::remove_dir_all(&root);
+}
+
+/// `name,value` rows of a CSV under the crate, by name.
+fn csv_column(path: &str, key: usize, value: usize) -> Vec<(String, String)> {
+    read(&Path::new(env!("CARGO_MANIFEST_DIR")).join(path))
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .skip(1)
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            (f[key].to_string(), f[value].to_string())
+        })
+        .collect()
+}
+
+#[test]
+fn the_example_studies_allow_every_case() {
+    use launcher_mdo::study::Study;
+    // Our nominal optimum's stage propellants, scaled by the thesis's lift-off mass ratio of
+    // each case to the thesis's nominal (Tables 9.1-9.5), must lie inside the case's bounds
+    // with a factor 1.5 to spare (ours differed from the thesis's ratio by up to 16 %).
+    let optimum: std::collections::HashMap<String, String> =
+        csv_column("tests/data/nominal_optimum.csv", 0, 1)
+            .into_iter()
+            .collect();
+    let mp = |k: &str| optimum[k].parse::<f64>().unwrap();
+    let nominal = [mp("M_p1_kg"), mp("M_p2_kg")];
+    let thesis: Vec<(String, String)> =
+        read(&Path::new(env!("CARGO_MANIFEST_DIR")).join("data/thesis_chapter9.csv"))
+            .lines()
+            .skip(1)
+            .map(|l| {
+                let f: Vec<&str> = l.split(',').collect();
+                (format!("{}/{}", f[0], f[1]), f[2].to_string())
+            })
+            .collect();
+    let thesis_t = |study: &str, case: &str| -> f64 {
+        let key = format!("{study}/{case}");
+        let row = thesis.iter().find(|(k, _)| *k == key);
+        row.unwrap_or_else(|| panic!("{key} not in the thesis table"))
+            .1
+            .parse()
+            .unwrap()
+    };
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/studies");
+    let mut cases = 0;
+    for (name, nominal_case) in [
+        ("altitude", "H400"),
+        ("payload", "m130"),
+        ("sites", "andoya-90"),
+        ("propellants", "M-M"),
+    ] {
+        let study = Study::read(&dir.join(format!("{name}.toml"))).unwrap();
+        for case in &study.cases {
+            let ratio = thesis_t(name, &case.name) / thesis_t(name, nominal_case);
+            for (k, [lo, hi]) in case.mission.bounds.propellant_mass_kg.iter().enumerate() {
+                let estimate = nominal[k] * ratio;
+                assert!(
+                    1.5 * lo <= estimate && estimate <= hi / 1.5,
+                    "{name}/{}: stage {} propellant {estimate:.0} kg against [{lo}, {hi}]",
+                    case.name,
+                    k + 1
+                );
+            }
+            assert!(case.mission.bounds.diameter_m.iter().all(|d| d[0] <= 0.5));
+        }
+        cases += study.cases.len();
+    }
+    assert_eq!(cases, 23);
+    // The thesis's whole 10 kg launcher weighs 4.97 t: its first stage's propellant is
+    // below 5 t, which the payload study must allow.
+    let payload = Study::read(&dir.join("payload.toml")).unwrap();
+    assert!(payload.cases[0].mission.bounds.propellant_mass_kg[0][0] < 4970.0);
+}
+
+#[test]
+fn a_warm_started_case_starts_from_its_neighbours_optimum() {
+    let root = std::env::temp_dir().join(format!("launcher-mdo-warm-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&root);
+    let cold = tiny_study(&root);
+    let text = read(&cold).replace(
+        "nominal = \"m130\"\n",
+        "nominal = \"m130\"\nwarm_start = true\n",
+    );
+    let warm = root.join("warm.toml");
+    std::fs::write(&warm, text).unwrap();
+    let w = warm.to_str().unwrap();
+    let out = root.join("out");
+    let o = out.to_str().unwrap();
+    // The chain needs every case in one folder: no shard.
+    assert_one_line_error(
+        &run(&["sweep", w, "--out", o, "--shard", "1/2", "--quiet"]),
+        "--shard",
+    );
+    let done = run_json(&[
+        "sweep",
+        w,
+        "--out",
+        o,
+        "--threads",
+        "1",
+        "--quiet",
+        "--json",
+    ]);
+    assert_eq!(done["finished"].as_array().unwrap().len(), 3);
+    let case = |name: &str| -> serde_json::Value {
+        serde_json::from_str(&read(&out.join(name).join("case.json"))).unwrap()
+    };
+    assert!(case("m100").get("warm_start_from").is_none());
+    assert_eq!(case("m130")["warm_start_from"], "m100");
+    assert_eq!(case("m160")["warm_start_from"], "m130");
+    // The same seeds started cold: the first case is the same run bit for bit, the next
+    // ones start from another mean and so end elsewhere (the tiny budget stops them early).
+    let cold_out = root.join("cold");
+    run_json(&[
+        "sweep",
+        cold.to_str().unwrap(),
+        "--out",
+        cold_out.to_str().unwrap(),
+        "--threads",
+        "1",
+        "--quiet",
+        "--json",
+    ]);
+    let mass = |dir: &Path, name: &str| -> f64 {
+        let c: serde_json::Value =
+            serde_json::from_str(&read(&dir.join(name).join("case.json"))).unwrap();
+        num(&c["record"], "lift_off_mass_kg")
+    };
+    assert_eq!(mass(&out, "m100"), mass(&cold_out, "m100"));
+    assert_ne!(mass(&out, "m130"), mass(&cold_out, "m130"));
+    // A warm study never shares a folder with the cold one (another digest).
+    assert_one_line_error(
+        &run(&[
+            "sweep",
+            cold.to_str().unwrap(),
+            "--out",
+            o,
+            "--resume",
+            "--quiet",
+        ]),
+        "another study",
+    );
+    // A method other than CMA-ES cannot take a mean: refused naming the key.
+    let genetic = root.join("genetic.toml");
+    std::fs::write(
+        &genetic,
+        read(&warm).replace(
+            "\"optimizer.method\" = \"cmaes\"",
+            "\"optimizer.method\" = \"genetic\"",
+        ),
+    )
+    .unwrap();
+    assert_one_line_error(
+        &run(&["sweep", genetic.to_str().unwrap(), "--out", o, "--quiet"]),
+        "warm_start",
+    );
+    let _ = std::fs::remove_dir_all(&root);
+}

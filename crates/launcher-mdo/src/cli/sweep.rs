@@ -3,10 +3,17 @@
 //! its generation and the cases done; Ctrl-C ends the running case at its next generation
 //! with a checkpoint (finished cases are never lost) and `--resume` continues. The study
 //! report (study.json, study.md, figures/) of the finished cases is written into DIR.
+//!
+//! One sweep at a time per DIR (the lock of [`super::run_guard::DirLock`]). The JSON says
+//! `feasible` only when every case of the shard finished feasible; otherwise it lists why
+//! (one line per case) and the command exits 3, with the study report written.
 
 use super::CliError;
+use super::run_guard::{DirLock, check_threads};
 use launcher_mdo::study::sweep::CaseFile;
-use launcher_mdo::study::{Case, Shard, Study, SweepObserver, SweepOptions, merge, sweep};
+use launcher_mdo::study::{
+    Case, Shard, Study, SweepObserver, SweepOptions, merge, study_infeasible_reasons, sweep,
+};
 use mdo_core::Progress;
 use serde_json::{Value, json};
 use std::path::PathBuf;
@@ -100,6 +107,10 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
         Some(s) => s.parse().map_err(|e| CliError::new("--shard", e))?,
         None => Shard::ALL,
     };
+    check_threads(args.threads)?;
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| CliError::new("--out", format!("{}: {e}", args.out.display())))?;
+    let _lock = DirLock::acquire(&args.out)?;
     let stop = Arc::new(AtomicBool::new(false));
     let flag = Arc::clone(&stop);
     ctrlc::set_handler(move || {
@@ -145,6 +156,14 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
     observer.bar.finish_and_clear();
     let files =
         merge(std::slice::from_ref(&args.out), &args.out).map_err(|e| CliError::new("--out", e))?;
+    let reasons = study_infeasible_reasons(
+        outcome.finished.iter().map(|f| &f.record),
+        study
+            .cases
+            .iter()
+            .filter(|c| shard.contains(c.index))
+            .map(|c| c.name.as_str()),
+    );
     let mut out = json!({
         "out_dir": args.out.display().to_string(),
         "study": study.name,
@@ -158,6 +177,8 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
         })).collect::<Vec<_>>(),
         "wall_time_s": outcome.finished.iter().map(|f| f.wall_time_s).sum::<f64>(),
         "interrupted": outcome.interrupted,
+        "feasible": reasons.is_empty(),
+        "infeasible_reasons": reasons,
         "files": files.iter().map(|p| p.display().to_string()).collect::<Vec<_>>(),
     });
     if outcome.interrupted.is_some() {

@@ -2,7 +2,8 @@
 //! the best design per generation.
 //!
 //! Generations whose best design could not be built (objective
-//! [`crate::FAILURE_OBJECTIVE`]) are left out of both curves and named in a note, so the
+//! [`crate::FAILURE_OBJECTIVE`]) are left out of both curves and named in a note under the
+//! axis (outside the data), so the
 //! log axis spans the designs that exist; a change of solver phase (hybrid: genetic, then
 //! gradient) and an IPOP-CMA-ES restart are marked by dashed vertical lines. Generations are integer ticks and the objective
 //! axis is labelled in powers of ten.
@@ -162,9 +163,11 @@ fn draw_curve(
         ))?;
     }
     if let Some(note) = note {
+        // Below the axis, left of its title: the converged curve runs along the bottom of
+        // the plot, where a note inside it would sit on the data.
         root.draw(&Text::new(
             note,
-            (120, 440),
+            (12, 500),
             ("sans-serif", 12).into_font().color(&BLACK),
         ))?;
     }

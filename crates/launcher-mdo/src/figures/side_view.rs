@@ -16,6 +16,7 @@ use launcher_sizing::spec::NoseShape;
 use launcher_sizing::{Breakdown, Component, ComponentKind};
 use plotters::prelude::*;
 use plotters::style::RGBColor;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::path::{Path, PathBuf};
 
 /// Colour groups of Fig. 8.3, drawn in this order (structure first, payload last).
@@ -202,8 +203,10 @@ pub fn draw(path: &Path, b: &Breakdown, title: &str) -> Result<PathBuf, FigureEr
                 BLACK.stroke_width(1),
             )))?;
         }
-        // Stage names above their bodies.
-        let label_y = radius * 1.25;
+        // Stage names above their bodies: the text's bottom edge a little above the outline.
+        let label_y = radius * 1.1;
+        let name_style =
+            TextStyle::from(("sans-serif", 13).into_font()).pos(Pos::new(HPos::Left, VPos::Bottom));
         let mut names: Vec<(String, f64)> = vec![("upper structure".into(), 0.0)];
         for (k, s) in b.stages.iter().enumerate().rev() {
             names.push((format!("stage {}", k + 1), s.x_start_m));
@@ -211,7 +214,7 @@ pub fn draw(path: &Path, b: &Breakdown, title: &str) -> Result<PathBuf, FigureEr
         chart.draw_series(
             names
                 .into_iter()
-                .map(|(n, x)| Text::new(n, (x, label_y), ("sans-serif", 13))),
+                .map(|(n, x)| Text::new(n, (x, label_y), name_style.clone())),
         )?;
         let font = ("sans-serif", 12).into_font().color(&BLACK);
         for (k, (label, colour)) in drawn.into_iter().enumerate() {

@@ -56,6 +56,10 @@ pub struct StudyFile {
     /// Dotted mission keys set for every case (for example widened bounds).
     #[serde(default)]
     pub set: toml::Table,
+    /// Start each case but the first from the optimum of the case before it (the
+    /// neighbour on the axis): the first CMA-ES run's mean; restarts draw theirs at random.
+    #[serde(default)]
+    pub warm_start: bool,
     /// The axes.
     pub axes: Vec<Axis>,
 }
@@ -84,6 +88,10 @@ pub struct Study {
     pub nominal: Option<String>,
     /// The axis keys, in order (multi-key axes contribute every key).
     pub axis_keys: Vec<String>,
+    /// Each case but the first starts from the optimum of the case before it
+    /// ([`StudyFile::warm_start`]).
+    #[serde(default)]
+    pub warm_start: bool,
     /// The cases.
     pub cases: Vec<Case>,
 }
@@ -206,6 +214,36 @@ fn combinations(axes: &[Axis], combine: Combine) -> Result<Vec<Vec<usize>>, Stud
     }
 }
 
+/// A warm start hands one case's design vector to the next: every case must be optimized
+/// by CMA-ES (whose first run takes a mean) over design vectors of one length.
+fn check_warm_start(cases: &[Case]) -> Result<(), StudyError> {
+    let dim = |c: &Case| crate::design::Layout::of(&c.mission).names().len();
+    for c in cases {
+        if c.mission.optimizer.method != "cmaes" {
+            return Err(StudyError::Invalid {
+                key: "warm_start".into(),
+                message: format!(
+                    "case {} is optimized by '{}': a warm start needs optimizer.method = \"cmaes\"",
+                    c.name, c.mission.optimizer.method
+                ),
+            });
+        }
+        if dim(c) != dim(&cases[0]) {
+            return Err(StudyError::Invalid {
+                key: "warm_start".into(),
+                message: format!(
+                    "case {} has {} design variables and case {} has {}: a warm start needs one design layout",
+                    c.name,
+                    dim(c),
+                    cases[0].name,
+                    dim(&cases[0])
+                ),
+            });
+        }
+    }
+    Ok(())
+}
+
 impl Study {
     /// Reads a study file and its base mission and expands the cases.
     ///
@@ -314,19 +352,27 @@ impl Study {
                 message: format!("two cases are named '{}'", dup.1.name),
             });
         }
+        if file.warm_start {
+            check_warm_start(&cases)?;
+        }
         Ok(Self {
             name: file.name.clone(),
             thesis: file.thesis.clone(),
             nominal: file.nominal.clone(),
             axis_keys,
+            warm_start: file.warm_start,
             cases,
         })
     }
 
     /// A digest of the expanded study (case names, values and missions), FNV-1a 64 of their
     /// JSON: shards of one study carry the same digest, so that merging refuses strangers.
+    /// A warm-started study has another digest than the same study started cold.
     pub fn digest(&self) -> String {
-        let text = serde_json::to_string(&self.cases).unwrap_or_default();
+        let mut text = serde_json::to_string(&self.cases).unwrap_or_default();
+        if self.warm_start {
+            text.push_str("warm_start");
+        }
         let mut h: u64 = 0xcbf2_9ce4_8422_2325;
         for b in text.bytes() {
             h ^= u64::from(b);

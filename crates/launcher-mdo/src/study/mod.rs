@@ -62,6 +62,31 @@ pub enum StudyError {
     },
 }
 
+/// Why a study (or one shard of it) is not a solution, one line per case: each of
+/// `expected` (case names, study order) that is not among the finished `records` ("not
+/// finished") or is not feasible (its first infeasible reason). Empty exactly when every
+/// expected case is finished and feasible (the sweep then exits 0, else 3).
+pub fn study_infeasible_reasons<'a>(
+    records: impl IntoIterator<Item = &'a CaseRecord>,
+    expected: impl IntoIterator<Item = &'a str>,
+) -> Vec<String> {
+    let by_name: std::collections::HashMap<&str, &CaseRecord> =
+        records.into_iter().map(|r| (r.name.as_str(), r)).collect();
+    expected
+        .into_iter()
+        .filter_map(|name| match by_name.get(name) {
+            None => Some(format!("case {name}: not finished (run it with --resume)")),
+            Some(r) if !r.feasible => Some(format!(
+                "case {name}: {}",
+                r.infeasible_reasons
+                    .first()
+                    .map_or("not feasible", String::as_str)
+            )),
+            Some(_) => None,
+        })
+        .collect()
+}
+
 /// The [`StudyError::Io`] of `path`.
 pub(crate) fn io_error(path: &Path, e: impl std::fmt::Display) -> StudyError {
     StudyError::Io {
@@ -172,5 +197,50 @@ impl CaseRecord {
             termination: r.termination.clone(),
             folder: case.name.clone(),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn record(name: &str, feasible: bool) -> CaseRecord {
+        CaseRecord {
+            index: 0,
+            name: name.into(),
+            values: serde_json::Map::new(),
+            feasible,
+            infeasible_reasons: if feasible {
+                Vec::new()
+            } else {
+                vec!["I_orbit 0.2 > 0.01".into()]
+            },
+            lift_off_mass_kg: None,
+            payload_performance_index_pct: None,
+            total_length_m: None,
+            max_diameter_m: None,
+            orbit_index: None,
+            constraints_violated: None,
+            flight_status: String::new(),
+            stages: Vec::new(),
+            evaluations: None,
+            termination: String::new(),
+            folder: name.into(),
+        }
+    }
+
+    #[test]
+    fn a_study_is_a_solution_only_when_every_case_is_finished_and_feasible() {
+        let done = [record("a", true), record("b", true)];
+        assert!(study_infeasible_reasons(&done, ["a", "b"]).is_empty());
+        let one_bad = [record("a", true), record("b", false)];
+        assert_eq!(
+            study_infeasible_reasons(&one_bad, ["a", "b"]),
+            ["case b: I_orbit 0.2 > 0.01"]
+        );
+        assert_eq!(
+            study_infeasible_reasons(&done[..1], ["a", "b"]),
+            ["case b: not finished (run it with --resume)"]
+        );
     }
 }

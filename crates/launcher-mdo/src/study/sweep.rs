@@ -6,14 +6,24 @@
 //! optimize` can run it alone), the checkpoint and history while it runs, the report
 //! files of `crate::report::write_run`, and last `case.json`: a case is finished exactly
 //! when `case.json` exists. The study folder holds `study-plan.json`, the expanded study.
+//!
+//! A warm-started study ([`Study::warm_start`]) starts each case but the first from the
+//! optimum of the case before it (its `design.json`, clamped into this case's bounds) as
+//! the mean of the first CMA-ES run; the restarts draw their means at random as always, so
+//! the optimum must not depend on the warm start beyond the seed scatter. The chain needs
+//! the cases in order in one folder: a warm-started study is not sharded.
 
 use super::file::{Case, Study};
 use super::shard::Shard;
 use super::{CaseRecord, StudyError, io_error};
-use crate::cascade::Cascade;
-use crate::optimize::{CHECKPOINT_EVERY_GENERATIONS, RunOptions, optimize};
+use crate::cascade::{Cascade, FAILURE_OBJECTIVE};
+use crate::mission::OptimizerSettings;
+use crate::optimize::{CHECKPOINT_EVERY_GENERATIONS, RunOptions, cmaes_settings, optimize};
+use crate::report::design_file::DesignFile;
 use crate::report::{ReportError, write_run};
-use mdo_core::{History, Observer, Progress, Termination};
+use mdo_core::{
+    Cmaes, CmaesSettings, Executor, History, MdoError, Observer, OptimResult, Progress, Termination,
+};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -29,6 +39,8 @@ pub const CHECKPOINT_FILE: &str = "checkpoint.json";
 pub const HISTORY_FILE: &str = "history.json";
 /// The case's mission, inside its folder.
 pub const MISSION_FILE: &str = "mission.toml";
+/// The optimum's design file of a finished case, inside its folder (a warm start's source).
+pub const DESIGN_FILE: &str = "design.json";
 
 /// `study-plan.json`: the study, its digest, and the version of the layout.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -48,6 +60,9 @@ pub struct CaseFile {
     pub record: CaseRecord,
     /// Wall time of the case's optimization (summed over resumed sessions), s.
     pub wall_time_s: f64,
+    /// The case whose optimum this one started from (a warm-started study), if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub warm_start_from: Option<String>,
 }
 
 /// What a sweep needs besides the study.
@@ -170,12 +185,73 @@ impl<O: SweepObserver> Observer for CaseObserver<'_, O> {
     }
 }
 
-/// Runs (or resumes) one case in `folder`; `None` when interrupted.
+/// The IPOP-CMA-ES of `settings` (as [`optimize`] runs it) whose first run's mean is
+/// `start`, a physical design inside the bounds; restarts draw their means at random.
+fn optimize_from<O: Observer>(
+    cascade: &Cascade,
+    settings: &OptimizerSettings,
+    options: &RunOptions,
+    start: Vec<f64>,
+    observer: &mut O,
+) -> Result<OptimResult, MdoError> {
+    let cmaes = Cmaes::new(CmaesSettings {
+        initial_mean: Some(start),
+        ..cmaes_settings(settings)
+    });
+    let mut executor = Executor::new(&cmaes, cascade, cascade.space())
+        .seed(settings.seed)
+        .parallel(options.parallel)
+        .failure_objective(FAILURE_OBJECTIVE);
+    match &options.checkpoint {
+        Some(path) => {
+            executor = executor.checkpoint(path, CHECKPOINT_EVERY_GENERATIONS);
+            if options.resume {
+                executor.resume(path, observer)
+            } else {
+                executor.run(observer)
+            }
+        }
+        None => executor.run(observer),
+    }
+}
+
+/// The optimum of the finished case `from` in `dir`, clamped into `cascade`'s bounds (the
+/// neighbour's bounds may differ, for example the track angle around another azimuth);
+/// `None` when that case built no launcher (no design file): the case then starts cold.
+fn warm_start_point(
+    dir: &Path,
+    from: &Case,
+    cascade: &Cascade,
+) -> Result<Option<Vec<f64>>, StudyError> {
+    let path = dir.join(&from.name).join(DESIGN_FILE);
+    if !path.exists() {
+        return Ok(None);
+    }
+    let file = DesignFile::read(&path).map_err(|e| io_error(&path, e))?;
+    let x = file.vector().map_err(|e| io_error(&path, e))?;
+    let vars = cascade.space().variables();
+    if x.len() != vars.len() {
+        return Err(io_error(
+            &path,
+            format!("{} design variables, the case has {}", x.len(), vars.len()),
+        ));
+    }
+    Ok(Some(
+        x.iter()
+            .zip(vars)
+            .map(|(&v, var)| v.clamp(var.lower(), var.upper()))
+            .collect(),
+    ))
+}
+
+/// Runs (or resumes) one case in `folder`, warm-started from the optimum of case
+/// `warm_from` of `dir` when given; `None` when interrupted.
 fn run_case<O: SweepObserver>(
     case: &Case,
     folder: &Path,
     digest: &str,
     options: &SweepOptions,
+    warm_from: Option<(&Path, &Case)>,
     observer: &mut O,
 ) -> Result<Option<CaseFile>, StudyError> {
     std::fs::create_dir_all(folder).map_err(|e| io_error(folder, e))?;
@@ -213,8 +289,17 @@ fn run_case<O: SweepObserver>(
         stop: &options.stop,
         save_error: None,
     };
-    let result = optimize(&cascade, &case.mission.optimizer, &run_options, &mut obs)
-        .map_err(|e| case_err(&e))?;
+    let start = match warm_from {
+        Some((dir, from)) => warm_start_point(dir, from, &cascade)?.map(|x| (from, x)),
+        None => None,
+    };
+    let warm_start_from = start.as_ref().map(|(from, _)| from.name.clone());
+    let settings = &case.mission.optimizer;
+    let result = match start {
+        Some((_, x)) => optimize_from(&cascade, settings, &run_options, x, &mut obs),
+        None => optimize(&cascade, settings, &run_options, &mut obs),
+    }
+    .map_err(|e| case_err(&e))?;
     obs.save();
     if let Some(e) = obs.save_error.take() {
         return Err(case_err(&format!("history: {e}")));
@@ -233,6 +318,7 @@ fn run_case<O: SweepObserver>(
         digest: digest.to_string(),
         record,
         wall_time_s: result.elapsed_s,
+        warm_start_from,
     };
     write_json(&folder.join(CASE_FILE), &file)?;
     Ok(Some(file))
@@ -250,6 +336,15 @@ pub fn sweep<O: SweepObserver>(
     options: &SweepOptions,
     observer: &mut O,
 ) -> Result<SweepOutcome, StudyError> {
+    if study.warm_start && options.shard.n > 1 {
+        return Err(StudyError::Invalid {
+            key: "--shard".into(),
+            message: format!(
+                "study '{}' is warm-started (each case from the optimum of the one before it): run it unsharded",
+                study.name
+            ),
+        });
+    }
     std::fs::create_dir_all(dir).map_err(|e| io_error(dir, e))?;
     let plan = write_or_check_plan(study, dir)?;
     let mine: Vec<&Case> = study
@@ -288,7 +383,9 @@ pub fn sweep<O: SweepObserver>(
         }
         let resumed = options.resume && folder.join(CHECKPOINT_FILE).exists();
         observer.case_started(case, position, mine.len(), resumed);
-        match run_case(case, &folder, &plan.digest, options, observer)? {
+        let warm_from =
+            (study.warm_start && case.index > 0).then(|| (dir, &study.cases[case.index - 1]));
+        match run_case(case, &folder, &plan.digest, options, warm_from, observer)? {
             Some(file) => {
                 observer.case_finished(case, &file, false);
                 outcome.finished.push(file);
