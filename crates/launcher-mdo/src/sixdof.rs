@@ -15,10 +15,11 @@ use crate::cascade::{Cascade, CascadeError};
 use crate::report::Insertion;
 use crate::report::flight_record::{FlownDesign, phase_name};
 use ascent_dynamics::sixdof::{
-    MassPoint, NormalForceData, PhaseSettling, RigidBodyError, RigidStage, RigidVehicle, SixDof,
-    SixDofError, SixDofSample, SixDofSettings, SixDofSummary,
+    DEFAULT_TRACKING_GAIN, MassPoint, NormalForceData, PhaseSettling, ReferenceTrack,
+    RigidBodyError, RigidStage, RigidVehicle, SixDof, SixDofError, SixDofSample, SixDofSettings,
+    SixDofSummary,
 };
-use ascent_dynamics::{Environment, FlightSummary};
+use ascent_dynamics::{Environment, FlightSummary, History};
 use launcher_sizing::{Breakdown, ComponentKind, FlightState};
 use serde::Serialize;
 
@@ -26,6 +27,8 @@ use serde::Serialize;
 pub const MASS_POINTS: usize = 21;
 /// Angle of attack at which the normal-force slope and centre of pressure are read (deg).
 pub const NORMAL_FORCE_ALPHA_DEG: f64 = 2.0;
+/// Sampling interval of the 3DOF reference track (s).
+pub const TRACK_INTERVAL_S: f64 = 0.1;
 /// Sampling interval of the 6DOF time history (s).
 pub const SAMPLE_INTERVAL_S: f64 = 0.2;
 /// Acceptance of the issue: insertion within these of the 3DOF insertion, and a
@@ -36,6 +39,12 @@ pub const ACCEPTANCE: Acceptance = Acceptance {
     inclination_deg: 0.05,
     saturation_s: 1.0,
 };
+
+/// Lowest perigee of an orbit that counts as reached when the last stage burns out before
+/// the cutoff (km above the equatorial radius): below about 150 km an orbit decays within
+/// a day (D. King-Hele, *Satellite Orbits in an Atmosphere*, Blackie 1987, the lifetime
+/// of a near-circular orbit against its perigee height).
+pub const MIN_PERIGEE_KM: f64 = 150.0;
 
 /// Limits of the 6DOF validation of a reference trajectory.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -185,8 +194,12 @@ impl From<&PhaseSettling> for SettlingReport {
 pub struct Verdict {
     /// The limits applied.
     pub limits: Acceptance,
-    /// Reached orbit (payload separated at the cutoff).
+    /// The insertion cutoff fired (the payload separated on the target's energy).
     pub inserted: bool,
+    /// The cutoff fired, or the last stage burned out on an orbit whose perigee is above
+    /// [`MIN_PERIGEE_KM`] (a zero-margin optimum's cutoff coincides with its burnout, so a
+    /// fraction of a kilogram decides between the two).
+    pub reached_orbit: bool,
     /// Altitude, speed and inclination within the limits.
     pub insertion_within_limits: bool,
     /// Saturation no longer than the limit.
@@ -204,6 +217,8 @@ pub struct Report6dof {
     pub flight_status: String,
     /// The 6DOF insertion (the report.json block).
     pub insertion: Option<Insertion>,
+    /// Perigee height of the 6DOF final orbit above the equatorial radius (km).
+    pub perigee_altitude_km: Option<f64>,
     /// The 3DOF insertion of the same design.
     pub insertion_3dof: Option<Insertion>,
     /// 6DOF minus 3DOF at insertion.
@@ -296,6 +311,12 @@ pub fn report(
     let limit = settings.tvc.max_deflection_rad.to_degrees();
     let peak_gimbal = p.pitch_gimbal_rad.max(p.yaw_gimbal_rad).to_degrees();
     let inserted = six.status == ascent_dynamics::FlightStatus::Inserted;
+    let perigee_altitude_km = six
+        .elements
+        .map(|el| el.periapsis_altitude_m(&env.body) * 1e-3);
+    let reached_orbit = inserted
+        || (six.status == ascent_dynamics::FlightStatus::PropellantDepleted
+            && perigee_altitude_km.is_some_and(|h| h >= MIN_PERIGEE_KM));
     let a = ACCEPTANCE;
     let insertion_within_limits = difference_from_3dof.is_some_and(|d| {
         d.altitude_km.abs() <= a.altitude_km
@@ -311,6 +332,7 @@ pub fn report(
     Report6dof {
         flight_status: format!("{:?}", six.status),
         insertion,
+        perigee_altitude_km,
         insertion_3dof,
         difference_from_3dof,
         peak_gimbal_deg: peak_gimbal,
@@ -330,10 +352,11 @@ pub fn report(
         verdict: Verdict {
             limits: a,
             inserted,
+            reached_orbit,
             insertion_within_limits,
             saturation_within_limit,
             attitude_settled,
-            passed: inserted
+            passed: reached_orbit
                 && insertion_within_limits
                 && saturation_within_limit
                 && attitude_settled,
@@ -346,7 +369,20 @@ pub fn report(
     }
 }
 
-/// Flies design `x` of `cascade` in 3DOF (the reference, with its history) and in 6DOF.
+/// How the 6DOF flight is guided before the final active guidance.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+pub enum Tracking {
+    /// Tracks the 3DOF reference trajectory, rate-limited, with a path feedback
+    /// (`ascent_dynamics::sixdof::ReferenceTrack`; default).
+    #[default]
+    Reference,
+    /// The phases' steering laws re-evaluated on the 6DOF state (eq. 6.2's pitch step).
+    SteeringLaws,
+}
+
+/// Flies design `x` of `cascade` in 3DOF (the reference, with its history) and in 6DOF,
+/// tracking the 3DOF trajectory (sampled every [`TRACK_INTERVAL_S`]) when `tracking` says
+/// so and `settings` carries no track of its own.
 ///
 /// # Errors
 /// [`SixDofBuildError`] when the launcher, its rigid description or the flight cannot be set up.
@@ -354,6 +390,7 @@ pub fn fly_design(
     cascade: &Cascade,
     x: &[f64],
     settings: SixDofSettings,
+    tracking: Tracking,
 ) -> Result<SixDofRun, SixDofBuildError> {
     let reference = FlownDesign::fly(cascade, x)?;
     let e = &reference.evaluation;
@@ -365,6 +402,22 @@ pub fn fly_design(
     let plan = cascade.plan(&vehicle, &e.design)?;
     let heading = e.design.trajectory().launch_heading_rad();
     let mission = cascade.ascent();
+    let mut settings = settings;
+    if settings.reference.is_none() && tracking == Tracking::Reference {
+        let t_max = plan.phases().iter().map(|p| p.duration_s).sum::<f64>();
+        let mut h =
+            History::with_interval((t_max / TRACK_INTERVAL_S) as usize + 64, TRACK_INTERVAL_S);
+        cascade
+            .fly_recorded(&vehicle, &e.design, Some(&mut h))
+            .map_err(|err| SixDofBuildError::Reference(err.to_string()))?;
+        let track = ReferenceTrack::from_samples(
+            h.samples(),
+            settings.tvc.max_slew_rate_rad_s,
+            DEFAULT_TRACKING_GAIN,
+        )
+        .map_err(|err| SixDofBuildError::Reference(err.to_string()))?;
+        settings.reference = Some(track);
+    }
     let six = SixDof::try_new(mission, &vehicle, &rigid, settings.clone())?;
     let t_max = plan.phases().iter().map(|p| p.duration_s).sum::<f64>();
     let mut history = Vec::with_capacity((t_max / SAMPLE_INTERVAL_S) as usize + 16);

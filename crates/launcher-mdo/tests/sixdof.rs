@@ -5,7 +5,7 @@
 //! returns a finite report within the gimbal limit.
 
 use ascent_dynamics::sixdof::SixDofSettings;
-use launcher_mdo::sixdof::{ACCEPTANCE, fly_design, rigid_vehicle};
+use launcher_mdo::sixdof::{ACCEPTANCE, Tracking, fly_design, rigid_vehicle};
 use launcher_mdo::{Cascade, Mission};
 
 fn optimum() -> (Cascade, Vec<f64>) {
@@ -56,7 +56,7 @@ fn rigid_masses_close_with_the_3dof_vehicle() {
 #[test]
 fn a_6dof_re_flight_reports_finite_figures() {
     let (cascade, x) = optimum();
-    let run = fly_design(&cascade, &x, SixDofSettings::default()).unwrap();
+    let run = fly_design(&cascade, &x, SixDofSettings::default(), Tracking::Reference).unwrap();
     let r = &run.report;
     eprintln!(
         "6DOF re-flight of the committed optimum: {} d = {:?}, gimbal {:.2} deg, saturated {:.2} s, limiter {:.2} s",

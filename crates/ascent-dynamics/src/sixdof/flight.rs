@@ -22,6 +22,7 @@
 
 use super::body::{RigidBodyError, RigidStage, RigidVehicle};
 use super::rigid::{body_to_inertial, quaternion_of, quaternion_rate, rotation_rate};
+use super::track::ReferenceTrack;
 use super::tvc::TvcSettings;
 use super::wind::WindProfile;
 use crate::eom::{Environment, NEAR_VERTICAL_COS_GAMMA, RelativeState};
@@ -36,6 +37,9 @@ use crate::range::OutOfRange;
 use crate::vehicle::{Stage, Vehicle, check};
 use nalgebra::{Matrix3, Vector3};
 use orbit_elements::{ClassicalElements, StateVector};
+
+/// Time step of the forward difference that gives the command's rotation rate (s).
+pub const COMMAND_RATE_STEP_S: f64 = 1e-2;
 
 /// Number of states of the 6DOF flight.
 pub const STATES: usize = 20;
@@ -87,6 +91,9 @@ pub struct SixDofSettings {
     pub cg_offset_m: [f64; 2],
     /// Optional wind.
     pub wind: Option<WindProfile>,
+    /// The 3DOF reference to track in every phase but the final active guidance
+    /// ([`ReferenceTrack`]); None: the phase's steering law evaluated on the 6DOF state.
+    pub reference: Option<ReferenceTrack>,
     /// Relative tolerance of the integrator.
     pub rtol: f64,
     /// Absolute tolerance of the integrator.
@@ -98,7 +105,7 @@ pub struct SixDofSettings {
 }
 
 impl Default for SixDofSettings {
-    /// Default TVC, controlled attitude, no offset or wind, rtol = atol = 1e-7, 0.5 s
+    /// Default TVC, controlled attitude, no offset, wind or reference track, rtol = atol = 1e-7, 0.5 s
     /// longest step, 200 000 steps.
     fn default() -> Self {
         Self {
@@ -106,6 +113,7 @@ impl Default for SixDofSettings {
             attitude: AttitudeModel::Controlled,
             cg_offset_m: [0.0, 0.0],
             wind: None,
+            reference: None,
             rtol: 1e-7,
             atol: 1e-7,
             max_step_s: 0.5,
@@ -292,9 +300,10 @@ impl Eom<'_> {
         self.env.rotation.ecef_to_eci_matrix(t)
     }
 
-    /// The commanded thrust direction (ECEF unit vector) and the relative state.
+    /// The commanded thrust direction at `t` (ECEF unit vector) and the relative state.
     fn command(
         &self,
+        t: f64,
         r_e: &Vector3<f64>,
         v_e: &Vector3<f64>,
         mass: f64,
@@ -303,6 +312,14 @@ impl Eom<'_> {
     ) -> (Vector3<f64>, RelativeState) {
         let s = RelativeState::from_ecef(r_e, v_e, mass);
         let (north, east, up) = local_axes(r_e);
+        if let Some(track) = &self.settings.reference
+            && self.phase.kind != PhaseKind::OrbitInsertion
+        {
+            let v = v_e.norm();
+            let v_neu = (v > 1.0).then(|| [north.dot(v_e) / v, east.dot(v_e) / v, up.dot(v_e) / v]);
+            let [n, e, u] = track.command(t, v_neu);
+            return (north * n + east * e + up * u, s);
+        }
         if matches!(self.phase.steering, Steering::Vertical) || s.speed_m_s <= 0.0 {
             return (up, s);
         }
@@ -323,6 +340,29 @@ impl Eom<'_> {
         let (sa, ca) = a.sin_cos();
         let (sb, cb) = b.sin_cos();
         (x * (ca * cb) + y * sa - z * (ca * sb), s)
+    }
+
+    /// The inertial rotation rate of the commanded direction (ECI, rad/s), by a forward
+    /// difference over [`COMMAND_RATE_STEP_S`] along the present translational motion
+    /// (`r + v h`, `v + a h`, `m - q h`): the feed-forward of the attitude loop.
+    fn command_rate(
+        &self,
+        t: f64,
+        y: &[f64; STATES],
+        a_eci: &Vector3<f64>,
+        u_ecef: &Vector3<f64>,
+        mdot: f64,
+        thrust: f64,
+    ) -> Vector3<f64> {
+        let h = COMMAND_RATE_STEP_S;
+        let omega_e = Vector3::new(0.0, 0.0, self.env.rotation.rate_rad_s);
+        let r2 = Vector3::new(y[0] + y[3] * h, y[1] + y[4] * h, y[2] + y[5] * h);
+        let v2 = Vector3::new(y[3], y[4], y[5]) + a_eci * h;
+        let rot2 = self.rot(t + h);
+        let r_e2 = rot2.transpose() * r2;
+        let v_e2 = rot2.transpose() * v2 - omega_e.cross(&r_e2);
+        let (u2, _) = self.command(t + h, &r_e2, &v_e2, y[13] - mdot * h, thrust, mdot);
+        (self.rot(t) * u_ecef).cross(&(rot2 * u2)) / h
     }
 
     /// Derivatives and the instant's quantities.
@@ -348,7 +388,8 @@ impl Eom<'_> {
         } else {
             (0.0, 0.0)
         };
-        let (mut u_cmd, rel) = self.command(&r_e, &v_e, m, thrust, mdot);
+        let (mut u_cmd, rel) = self.command(t, &r_e, &v_e, m, thrust, mdot);
+        let u_unlimited = u_cmd;
         let (north, east, up) = local_axes(&r_e);
         let perfect = self.settings.attitude == AttitudeModel::PerfectTracking;
         let q = [y[6], y[7], y[8], y[9]];
@@ -504,7 +545,14 @@ impl Eom<'_> {
             };
             let e = err_vec * scale;
             let it = p.transverse_inertia_kg_m2;
-            let [acc_y, acc_z] = tvc.commanded_accelerations([e.y, e.z], [w.y, w.z]);
+            let ff = if limited {
+                Vector3::zeros()
+            } else {
+                self.command_rate(t, y, &a, &u_unlimited, mdot, thrust)
+            };
+            let ff_b = body_to_inertial(&q).transpose() * ff;
+            let [acc_y, acc_z] =
+                tvc.commanded_accelerations([e.y, e.z], [w.y, w.z], [ff_b.y, ff_b.z]);
             cmd_p = (it * acc_z - (m_aero.z + m_damp.z)) / (thrust * l_g);
             cmd_y = (it * acc_y - (m_aero.y + m_damp.y)) / (thrust * l_g);
         }
@@ -761,6 +809,7 @@ impl<'a> SixDof<'a> {
                 let v_e = rot.transpose() * start.v_eci_m_s - omega.cross(&r_e);
                 let stage = &self.vehicle.stages()[first.stage];
                 let (u, _) = eom.command(
+                    f.t,
                     &r_e,
                     &v_e,
                     start.mass_kg,

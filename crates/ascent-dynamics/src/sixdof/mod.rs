@@ -6,6 +6,8 @@
 //!   `C_N_alpha` and `x_cp` per Mach.
 //! * [`rigid`]: quaternion kinematics and the variable-mass Euler equations.
 //! * [`tvc`]: the gimbal actuator and the gain-scheduled attitude controller ([`TvcSettings`]).
+//! * [`track`]: the 3DOF reference trajectory made flyable (rate-limited) and tracked with a
+//!   path feedback ([`ReferenceTrack`]).
 //! * [`wind`]: a steady wind profile with a discrete gust ([`WindProfile`]).
 //! * [`flight`]: the runner along a 3DOF [`crate::PhasePlan`] ([`SixDof`]).
 //! * [`brick`]: the tumbling brick of the NESC check cases Atmos 02 and 03.
@@ -57,6 +59,7 @@ pub mod brick;
 pub mod flight;
 pub mod reference;
 pub mod rigid;
+pub mod track;
 pub mod tvc;
 pub mod wind;
 
@@ -69,5 +72,6 @@ pub use flight::{
     SixDofSample, SixDofSettings, SixDofSummary, StartState,
 };
 pub use reference::reference_rigid_vehicle;
+pub use track::{DEFAULT_TRACKING_GAIN, ReferenceTrack, TrackPoint};
 pub use tvc::TvcSettings;
 pub use wind::{Gust, WindProfile};

@@ -125,16 +125,26 @@ impl TvcSettings {
     }
 
     /// The commanded angular accelerations `(about y, about z)` of the attitude loop for the
-    /// pointing errors `error_rad` and body rates `rate_rad_s` (rad/s^2): the PD law
-    /// `w_c^2 e - 2 z_c w_c w` written as a rate loop `2 z_c w_c (w_d - w)` around the
-    /// commanded rate `w_d = w_c / (2 z_c) e`, whose magnitude is limited to
-    /// `max_slew_rate_rad_s` (the same law for small errors; a large manoeuvre is flown at a
-    /// bounded rate the gimbal can stop).
-    pub fn commanded_accelerations(&self, error_rad: [f64; 2], rate_rad_s: [f64; 2]) -> [f64; 2] {
+    /// pointing errors `error_rad`, body rates `rate_rad_s` and the rotation rate of the
+    /// command itself `command_rate_rad_s` (rad/s^2): the PD law `w_c^2 e - 2 z_c w_c w`
+    /// written as a rate loop `2 z_c w_c (w_d - w)` around the commanded rate
+    /// `w_d = w_c / (2 z_c) e + w_cmd`, whose magnitude is limited to `max_slew_rate_rad_s`
+    /// (the same law for small errors; a large manoeuvre is flown at a bounded rate the
+    /// gimbal can stop). The feed-forward `w_cmd` removes the lag `2 z_c w_cmd / w_c` of
+    /// the type-1 loop behind a turning command (0.35 deg for the 0.5 deg/s of a gravity turn).
+    pub fn commanded_accelerations(
+        &self,
+        error_rad: [f64; 2],
+        rate_rad_s: [f64; 2],
+        command_rate_rad_s: [f64; 2],
+    ) -> [f64; 2] {
         let w = self.bandwidth_rad_s;
         let kw = 2.0 * self.damping * w;
         let kt = w / (2.0 * self.damping);
-        let mut wd = [kt * error_rad[0], kt * error_rad[1]];
+        let mut wd = [
+            kt * error_rad[0] + command_rate_rad_s[0],
+            kt * error_rad[1] + command_rate_rad_s[1],
+        ];
         let n = wd[0].hypot(wd[1]);
         if n > self.max_slew_rate_rad_s {
             let f = self.max_slew_rate_rad_s / n;

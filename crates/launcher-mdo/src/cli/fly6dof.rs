@@ -7,9 +7,9 @@ use ascent_dynamics::sixdof::{SixDofSettings, WindProfile};
 use launcher_mdo::Cascade;
 use launcher_mdo::figures::sixdof::draw;
 use launcher_mdo::report::DesignFile;
-use launcher_mdo::sixdof::fly_design;
+use launcher_mdo::sixdof::{Tracking, fly_design};
 use serde_json::{Value, json};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Arguments of `fly6dof`.
 #[derive(Debug, clap::Args)]
@@ -32,6 +32,10 @@ pub struct Args {
     /// Fly the reference's incidence whatever the gimbal can hold (no incidence limiter).
     #[arg(long)]
     pub no_incidence_limit: bool,
+    /// Re-evaluate the phases' steering laws on the 6DOF state (eq. 6.2's pitch step)
+    /// instead of tracking the 3DOF reference trajectory (docs/models/sixdof.md).
+    #[arg(long)]
+    pub steering_laws: bool,
     /// Print the report as one JSON document.
     #[arg(long)]
     pub json: bool,
@@ -70,17 +74,32 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
     if args.no_incidence_limit {
         settings.tvc.authority_margin = f64::INFINITY;
     }
+    let tracking = if args.steering_laws {
+        Tracking::SteeringLaws
+    } else {
+        Tracking::Reference
+    };
+    fly_and_write(&cascade, &x, settings, tracking, &args.out, &name)
+}
+
+/// Flies design `x` of `cascade` in 6DOF and writes `report6dof.json`,
+/// `trajectory6dof.csv` and the figures into `out`; returns the report document with its
+/// `feasible` verdict (`design` names the design in errors).
+pub fn fly_and_write(
+    cascade: &Cascade,
+    x: &[f64],
+    settings: SixDofSettings,
+    tracking: Tracking,
+    out_dir: &Path,
+    design: &str,
+) -> Result<Value, CliError> {
     let limit_deg = settings.tvc.max_deflection_rad.to_degrees();
-    let run = fly_design(&cascade, &x, settings.clone()).map_err(|e| CliError::new(&name, e))?;
-    let out = args.out.display().to_string();
-    std::fs::create_dir_all(&args.out).map_err(|e| CliError::new(&out, e))?;
-    let figures = draw(
-        &args.out,
-        &run.history,
-        &run.reference.trajectory,
-        limit_deg,
-    )
-    .map_err(|e| CliError::new(&out, e))?;
+    let run =
+        fly_design(cascade, x, settings.clone(), tracking).map_err(|e| CliError::new(design, e))?;
+    let out = out_dir.display().to_string();
+    std::fs::create_dir_all(out_dir).map_err(|e| CliError::new(&out, e))?;
+    let figures = draw(out_dir, &run.history, &run.reference.trajectory, limit_deg)
+        .map_err(|e| CliError::new(&out, e))?;
     let mut csv = String::from(
         "t_s,phase,altitude_km,speed_m_s,inertial_speed_m_s,inclination_deg,alpha_total_deg,\
          dynamic_pressure_kpa,attitude_error_deg,pitch_rate_deg_s,yaw_rate_deg_s,\
@@ -112,16 +131,17 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
             a.mass_kg
         ));
     }
-    let csv_path = args.out.join("trajectory6dof.csv");
+    let csv_path = out_dir.join("trajectory6dof.csv");
     launcher_mdo::report::write_atomic(&csv_path, csv.as_bytes())
         .map_err(|e| CliError::new(csv_path.display().to_string(), e))?;
     let mut doc = serde_json::to_value(&run.report).map_err(|e| CliError::new(&out, e))?;
     if let Some(map) = doc.as_object_mut() {
         map.insert("tvc".into(), json!(settings.tvc));
+        map.insert("tracking".into(), json!(tracking));
         // The verdict as every result states it: exit 3 unless the 6DOF flight validates.
         let v = &run.report.verdict;
         let reasons: Vec<&str> = [
-            (v.inserted, "the 6DOF flight did not reach orbit"),
+            (v.reached_orbit, "the 6DOF flight did not reach orbit"),
             (
                 v.insertion_within_limits,
                 "insertion outside the limits from the 3DOF insertion",
@@ -152,9 +172,68 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
             ),
         );
     }
-    let path = args.out.join("report6dof.json");
+    let path = out_dir.join("report6dof.json");
     let text = serde_json::to_string_pretty(&doc).map_err(|e| CliError::new(&out, e))?;
     launcher_mdo::report::write_atomic(&path, text.as_bytes())
         .map_err(|e| CliError::new(path.display().to_string(), e))?;
     Ok(doc)
+}
+
+/// Folder of `optimize --validate-6dof`'s 6DOF outputs inside the run's directory.
+pub const VALIDATION_DIR: &str = "sixdof";
+
+/// `optimize --validate-6dof`: re-flies the optimum `x` in 6DOF with the default settings
+/// and tracking into `DIR/sixdof/`, and appends the verdict to `DIR/report.md`; returns
+/// the `validation_6dof` block of the optimize document.
+pub fn validate_optimum(cascade: &Cascade, x: &[f64], dir: &Path) -> Result<Value, CliError> {
+    let out = dir.join(VALIDATION_DIR);
+    let doc = fly_and_write(
+        cascade,
+        x,
+        SixDofSettings::default(),
+        Tracking::Reference,
+        &out,
+        "the optimum",
+    )?;
+    let passed = doc["feasible"].as_bool().unwrap_or(false);
+    let num = |key: &str| doc[key].as_f64().unwrap_or(f64::NAN);
+    let d = &doc["difference_from_3dof"];
+    let dnum = |key: &str| d[key].as_f64().unwrap_or(f64::NAN);
+    let mut md = format!(
+        "\n## 6DOF validation (`--validate-6dof`)\n\n**{}**: the optimum re-flown in 6DOF with TVC \
+         (docs/models/sixdof.md) ends `{}`; 6DOF minus 3DOF at insertion: {:+.2} km altitude, \
+         {:+.2} m/s speed, {:+.4} deg inclination (limits 5 km, 10 m/s, 0.05 deg); peak gimbal \
+         {:.2} of {:.1} deg, saturated {:.2} s (limit 1 s), incidence limiter {:.2} s, peak rate \
+         {:.2} deg/s, peak q-alpha {:.1} kPa deg. Outputs in `{VALIDATION_DIR}/` \
+         (report6dof.json, trajectory6dof.csv, figures).\n",
+        if passed { "Validated" } else { "Not validated" },
+        doc["flight_status"].as_str().unwrap_or("?"),
+        dnum("altitude_km"),
+        dnum("speed_m_s"),
+        dnum("inclination_deg"),
+        num("peak_gimbal_deg"),
+        num("gimbal_limit_deg"),
+        num("gimbal_saturated_s"),
+        num("incidence_limited_s"),
+        num("peak_rate_deg_s"),
+        num("peak_q_alpha_kpa_deg"),
+    );
+    if let Some(reasons) = doc["infeasible_reasons"].as_array() {
+        for r in reasons.iter().filter_map(Value::as_str) {
+            md.push_str(&format!("- {r}\n"));
+        }
+    }
+    let report = dir.join("report.md");
+    let name = report.display().to_string();
+    let mut text = std::fs::read_to_string(&report).map_err(|e| CliError::new(&name, e))?;
+    text.push_str(&md);
+    launcher_mdo::report::write_atomic(&report, text.as_bytes())
+        .map_err(|e| CliError::new(&name, e))?;
+    Ok(json!({
+        "feasible": passed,
+        "dir": out.display().to_string(),
+        "flight_status": doc["flight_status"],
+        "difference_from_3dof": doc["difference_from_3dof"],
+        "infeasible_reasons": doc.get("infeasible_reasons").cloned().unwrap_or(json!([])),
+    }))
 }

@@ -46,6 +46,10 @@ pub struct Args {
     /// Print one JSON document.
     #[arg(long)]
     pub json: bool,
+    /// Re-fly the optimum in 6DOF (`fly6dof` with its defaults, into `--out`/sixdof) and
+    /// add the verdict to report.md.
+    #[arg(long)]
+    pub validate_6dof: bool,
 }
 
 /// Reads and validates a mission file, naming the file (and key) in the error.
@@ -189,6 +193,10 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
             .map(|p| display_path(p))
             .collect::<Vec<_>>(),
     });
+    if args.validate_6dof && !interrupted {
+        out["validation_6dof"] =
+            super::fly6dof::validate_optimum(&cascade, &result.best_point, &args.out)?;
+    }
     if interrupted {
         out["resume_with"] = json!(format!(
             "launcher-mdo optimize {} --out {} --resume",
