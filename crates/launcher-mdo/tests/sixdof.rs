@@ -1,8 +1,9 @@
 //! The 6DOF adapter on the committed nominal optimum (tests/data/nominal_optimum.csv):
 //! the rigid description's masses are the 3DOF vehicle's (mass closure between the two
 //! models at every stage ignition, and each burn's points lose the stage's propellant), the
-//! centre of gravity lies inside the launcher ahead of the gimbal, and a 6DOF re-flight
-//! returns a finite report within the gimbal limit.
+//! centre of gravity lies inside the launcher ahead of the gimbal, and the 6DOF re-flight
+//! tracking the 3DOF trajectory meets issue 20's acceptance (re-evaluating the steering
+//! laws on the 6DOF state does not).
 
 use ascent_dynamics::sixdof::SixDofSettings;
 use launcher_mdo::sixdof::{ACCEPTANCE, Tracking, fly_design, rigid_vehicle};
@@ -81,12 +82,48 @@ fn a_6dof_re_flight_reports_finite_figures() {
     assert!(r.peak_gimbal_deg <= r.gimbal_limit_deg + 1e-3);
     assert_eq!(r.verdict.limits, ACCEPTANCE);
     assert!(!run.history.is_empty());
+    // Issue 20's acceptance, its own limits: the optimum tracked in 6DOF reaches orbit within
+    // 5 km, 10 m/s and 0.05 deg of the 3DOF insertion, no saturation beyond 1 s, every
+    // thrusting phase's attitude error settled below 0.5 deg.
+    assert_eq!(r.flight_status, "Inserted");
+    assert!(d.altitude_km.abs() < ACCEPTANCE.altitude_km, "{d:?}");
+    assert!(d.speed_m_s.abs() < ACCEPTANCE.speed_m_s, "{d:?}");
+    assert!(
+        d.inclination_deg.abs() < ACCEPTANCE.inclination_deg,
+        "{d:?}"
+    );
+    assert!(r.gimbal_saturated_s <= ACCEPTANCE.saturation_s);
+    assert!(
+        r.verdict.attitude_settled && r.verdict.passed,
+        "{:?}",
+        r.verdict
+    );
+}
+
+#[test]
+fn re_evaluating_the_pitch_step_on_the_6dof_state_lofts_the_flight() {
+    // The phases' own laws (eq. 6.2's 20 deg pitch step, not flyable at 15 kPa): the
+    // incidence limiter holds the launcher but the turn is lost (docs/models/sixdof.md).
+    let (cascade, x) = optimum();
+    let run = fly_design(
+        &cascade,
+        &x,
+        SixDofSettings::default(),
+        Tracking::SteeringLaws,
+    )
+    .unwrap();
+    let d = run.report.difference_from_3dof.unwrap();
+    eprintln!(
+        "steering laws on the 6DOF state: {} {d:?}",
+        run.report.flight_status
+    );
+    assert!(d.altitude_km > ACCEPTANCE.altitude_km, "{d:?}");
+    assert!(!run.report.verdict.passed);
 }
 
 #[test]
 fn fly6dof_exits_3_with_its_reason_when_the_6dof_flight_does_not_validate() {
-    // The committed optimum's 6DOF flight runs out of propellant before the 3DOF cutoff
-    // (docs/models/sixdof.md): a result that is not a validation must not exit 0.
+    // Exit 0 only with the verdict passed, 3 with the reasons otherwise.
     let mission =
         Mission::from_toml_str(include_str!("../../../examples/missions/nominal.toml")).unwrap();
     let (_, x) = optimum();

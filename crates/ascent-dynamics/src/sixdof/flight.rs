@@ -315,9 +315,7 @@ impl Eom<'_> {
         if let Some(track) = &self.settings.reference
             && self.phase.kind != PhaseKind::OrbitInsertion
         {
-            let v = v_e.norm();
-            let v_neu = (v > 1.0).then(|| [north.dot(v_e) / v, east.dot(v_e) / v, up.dot(v_e) / v]);
-            let [n, e, u] = track.command(t, v_neu);
+            let [n, e, u] = track.command(t, [north.dot(v_e), east.dot(v_e), up.dot(v_e)]);
             return (north * n + east * e + up * u, s);
         }
         if matches!(self.phase.steering, Steering::Vertical) || s.speed_m_s <= 0.0 {

@@ -72,6 +72,6 @@ pub use flight::{
     SixDofSample, SixDofSettings, SixDofSummary, StartState,
 };
 pub use reference::reference_rigid_vehicle;
-pub use track::{DEFAULT_TRACKING_GAIN, ReferenceTrack, TrackPoint};
+pub use track::{DEFAULT_TRACKING_GAIN, FEEDBACK_FULL_SPEED_M_S, ReferenceTrack, TrackPoint};
 pub use tvc::TvcSettings;
 pub use wind::{Gust, WindProfile};

@@ -12,6 +12,7 @@
 //!    `max_rate_rad_s` times the interval (the controller's slew rate by default), so the
 //!    command is continuous in time and a manoeuvre the body can fly;
 //! 2. plus a feedback on the velocity direction, `u = unit(u_ref(t) + k (v_ref(t) - v))`
+//!    (the gain faded in over the first [`FEEDBACK_FULL_SPEED_M_S`] of speed)
 //!    with `v_ref`, `v` the unit Earth-relative velocities of the reference and of the
 //!    6DOF flight in their local axes: for a flight-path error `dgamma` this is
 //!    `alpha = alpha_ref - k dgamma` (and the same laterally), the form of eq. 6.2 around
@@ -184,15 +185,25 @@ impl ReferenceTrack {
         )
     }
 
-    /// The commanded direction `unit(u_ref(t) + k (v_ref(t) - v))` for the flight's unit
-    /// relative velocity `velocity_neu` (None: below 1 m/s, where it is undefined, the
-    /// reference's own velocity is used) (north, east, up).
-    pub fn command(&self, t_s: f64, velocity_neu: Option<[f64; 3]>) -> [f64; 3] {
+    /// The commanded direction `unit(u_ref(t) + k_V (v_ref(t) - v))` for the flight's
+    /// Earth-relative velocity `velocity_neu` (north, east, up; m/s), with the gain faded
+    /// in with the speed, `k_V = k min(1, V / FEEDBACK_FULL_SPEED_M_S)`: just off the pad
+    /// the velocity's direction is set by the small lateral forces, not by the steering,
+    /// and a full gain there would swing the command (north, east, up).
+    pub fn command(&self, t_s: f64, velocity_neu: [f64; 3]) -> [f64; 3] {
         let (u, v_ref) = self.at(t_s);
-        let v = velocity_neu.unwrap_or(v_ref);
-        unit([0, 1, 2].map(|k| u[k] + self.gain * (v_ref[k] - v[k]))).unwrap_or(u)
+        let speed = dot(&velocity_neu, &velocity_neu).sqrt();
+        let Some(v) = unit(velocity_neu) else {
+            return u;
+        };
+        let k = self.gain * (speed / FEEDBACK_FULL_SPEED_M_S).min(1.0);
+        unit([0, 1, 2].map(|i| u[i] + k * (v_ref[i] - v[i]))).unwrap_or(u)
     }
 }
+
+/// Speed from which the path feedback acts with its full gain (m/s); below, it grows
+/// linearly from zero (the first 5 s of the nominal optimum's vertical rise).
+pub const FEEDBACK_FULL_SPEED_M_S: f64 = 50.0;
 
 #[cfg(test)]
 mod tests {
