@@ -1,11 +1,14 @@
 //! The reference launcher of `ascent_dynamics::reference` flown in 3DOF and re-flown in
 //! 6DOF with TVC: insertion differences, gimbal and rate peaks, attitude settling.
 //!
-//! `cargo run --release -p ascent-dynamics --example sixdof_reference`
+//! `cargo run --release -p ascent-dynamics --example sixdof_reference` (tracking the 3DOF
+//! trajectory; `LAWS=1` re-evaluates the phases' steering laws on the 6DOF state).
 
 use ascent_dynamics::reference::{REFERENCE_TARGET, reference_trajectory, reference_vehicle};
-use ascent_dynamics::sixdof::{SixDof, SixDofSettings, reference_rigid_vehicle};
-use ascent_dynamics::{Environment, LaunchSite, Mission, MissionSettings, PhasePlan};
+use ascent_dynamics::sixdof::{
+    DEFAULT_TRACKING_GAIN, ReferenceTrack, SixDof, SixDofSettings, reference_rigid_vehicle,
+};
+use ascent_dynamics::{Environment, History, LaunchSite, Mission, MissionSettings, PhasePlan};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let vehicle = reference_vehicle()?;
@@ -17,14 +20,25 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         MissionSettings::default(),
     )?;
     let tv = reference_trajectory();
-    let three = mission.fly(&vehicle, &tv, None)?;
+    let mut reference = History::with_interval(10_000, 0.1);
+    let three = mission.fly(&vehicle, &tv, Some(&mut reference))?;
     let plan = PhasePlan::dato(
         &vehicle,
         &tv,
         &REFERENCE_TARGET,
         &mission.settings().guidance,
     )?;
-    let six = SixDof::try_new(&mission, &vehicle, &rigid, SixDofSettings::default())?;
+    // Tracking the 3DOF trajectory (default), or the steering laws re-evaluated on the 6DOF
+    // state with `LAWS=1`.
+    let mut settings = SixDofSettings::default();
+    if std::env::var("LAWS").is_err() {
+        settings.reference = Some(ReferenceTrack::from_samples(
+            reference.samples(),
+            settings.tvc.max_slew_rate_rad_s,
+            DEFAULT_TRACKING_GAIN,
+        )?);
+    }
+    let six = SixDof::try_new(&mission, &vehicle, &rigid, settings)?;
     let start = std::time::Instant::now();
     let mut hist = Vec::with_capacity(10_000);
     let s = six.fly_phases(

@@ -1,8 +1,13 @@
-//! One 6DOF flight of the reference launcher with TVC, lift-off to orbit (no history).
+//! One 6DOF flight of the reference launcher with TVC tracking its 3DOF trajectory, lift-off
+//! to orbit (no history).
 
 use ascent_dynamics::reference::{REFERENCE_TARGET, reference_trajectory, reference_vehicle};
-use ascent_dynamics::sixdof::{SixDof, SixDofSettings, reference_rigid_vehicle};
-use ascent_dynamics::{Environment, FlightStatus, LaunchSite, Mission, MissionSettings, PhasePlan};
+use ascent_dynamics::sixdof::{
+    DEFAULT_TRACKING_GAIN, ReferenceTrack, SixDof, SixDofSettings, reference_rigid_vehicle,
+};
+use ascent_dynamics::{
+    Environment, FlightStatus, History, LaunchSite, Mission, MissionSettings, PhasePlan,
+};
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
@@ -24,8 +29,20 @@ fn sixdof(c: &mut Criterion) {
         &mission.settings().guidance,
     )
     .expect("plan");
-    let six = SixDof::try_new(&mission, &vehicle, &rigid, SixDofSettings::default())
-        .expect("valid settings");
+    let mut history = History::with_interval(10_000, 0.1);
+    mission
+        .fly(&vehicle, &tv, Some(&mut history))
+        .expect("3DOF flight");
+    let mut settings = SixDofSettings::default();
+    settings.reference = Some(
+        ReferenceTrack::from_samples(
+            history.samples(),
+            settings.tvc.max_slew_rate_rad_s,
+            DEFAULT_TRACKING_GAIN,
+        )
+        .expect("track"),
+    );
+    let six = SixDof::try_new(&mission, &vehicle, &rigid, settings).expect("valid settings");
     let start = six.launch_state(tv.chi_d_rad);
     let s = six
         .fly_phases(plan.phases(), tv.chi_d_rad, &start, None)
