@@ -300,7 +300,7 @@ impl Eom<'_> {
         self.env.rotation.ecef_to_eci_matrix(t)
     }
 
-    /// The commanded thrust direction at `t` (ECEF unit vector) and the relative state.
+    /// The commanded thrust direction at `t` (ECEF unit vector).
     fn command(
         &self,
         t: f64,
@@ -309,17 +309,17 @@ impl Eom<'_> {
         mass: f64,
         thrust: f64,
         mdot: f64,
-    ) -> (Vector3<f64>, RelativeState) {
-        let s = RelativeState::from_ecef(r_e, v_e, mass);
+    ) -> Vector3<f64> {
         let (north, east, up) = local_axes(r_e);
         if let Some(track) = &self.settings.reference
             && self.phase.kind != PhaseKind::OrbitInsertion
         {
             let [n, e, u] = track.command(t, [north.dot(v_e), east.dot(v_e), up.dot(v_e)]);
-            return (north * n + east * e + up * u, s);
+            return north * n + east * e + up * u;
         }
+        let s = RelativeState::from_ecef(r_e, v_e, mass);
         if matches!(self.phase.steering, Steering::Vertical) || s.speed_m_s <= 0.0 {
-            return (up, s);
+            return up;
         }
         let chi = if s.gamma_rad.cos() < NEAR_VERTICAL_COS_GAMMA {
             self.heading_rad
@@ -337,15 +337,17 @@ impl Eom<'_> {
         let z = x.cross(&y);
         let (sa, ca) = a.sin_cos();
         let (sb, cb) = b.sin_cos();
-        (x * (ca * cb) + y * sa - z * (ca * sb), s)
+        x * (ca * cb) + y * sa - z * (ca * sb)
     }
 
     /// The inertial rotation rate of the commanded direction (ECI, rad/s), by a forward
     /// difference over [`COMMAND_RATE_STEP_S`] along the present translational motion
     /// (`r + v h`, `v + a h`, `m - q h`): the feed-forward of the attitude loop.
+    #[allow(clippy::too_many_arguments)]
     fn command_rate(
         &self,
         t: f64,
+        rot: &Matrix3<f64>,
         y: &[f64; STATES],
         a_eci: &Vector3<f64>,
         u_ecef: &Vector3<f64>,
@@ -359,8 +361,8 @@ impl Eom<'_> {
         let rot2 = self.rot(t + h);
         let r_e2 = rot2.transpose() * r2;
         let v_e2 = rot2.transpose() * v2 - omega_e.cross(&r_e2);
-        let (u2, _) = self.command(t + h, &r_e2, &v_e2, y[13] - mdot * h, thrust, mdot);
-        (self.rot(t) * u_ecef).cross(&(rot2 * u2)) / h
+        let u2 = self.command(t + h, &r_e2, &v_e2, y[13] - mdot * h, thrust, mdot);
+        (rot * u_ecef).cross(&(rot2 * u2)) / h
     }
 
     /// Derivatives and the instant's quantities.
@@ -386,7 +388,8 @@ impl Eom<'_> {
         } else {
             (0.0, 0.0)
         };
-        let (mut u_cmd, rel) = self.command(t, &r_e, &v_e, m, thrust, mdot);
+        let rel = RelativeState::from_ecef(&r_e, &v_e, m);
+        let mut u_cmd = self.command(t, &r_e, &v_e, m, thrust, mdot);
         let u_unlimited = u_cmd;
         let (north, east, up) = local_axes(&r_e);
         let perfect = self.settings.attitude == AttitudeModel::PerfectTracking;
@@ -546,7 +549,7 @@ impl Eom<'_> {
             let ff = if limited {
                 Vector3::zeros()
             } else {
-                self.command_rate(t, y, &a, &u_unlimited, mdot, thrust)
+                self.command_rate(t, &rot, y, &a, &u_unlimited, mdot, thrust)
             };
             let ff_b = body_to_inertial(&q).transpose() * ff;
             let [acc_y, acc_z] =
@@ -806,7 +809,7 @@ impl<'a> SixDof<'a> {
                 let omega = Vector3::new(0.0, 0.0, self.mission.env().rotation.rate_rad_s);
                 let v_e = rot.transpose() * start.v_eci_m_s - omega.cross(&r_e);
                 let stage = &self.vehicle.stages()[first.stage];
-                let (u, _) = eom.command(
+                let u = eom.command(
                     f.t,
                     &r_e,
                     &v_e,
