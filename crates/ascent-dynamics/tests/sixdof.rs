@@ -7,13 +7,16 @@
 //!    equations (ECI, body axis along the commanded direction) must reproduce the 3DOF flight
 //!    (eq. 6.1, quasi-velocity frame) from the start of the primary gravity turn to the orbit
 //!    cutoff, to the integrator tolerance (the ECI replay's 1e-6 relative).
+//! 3. The reference launcher flown with TVC along its rate-limited 3DOF trajectory reaches
+//!    the 3DOF insertion within issue 20's limits.
 
 use ascent_dynamics::eom::RelativeState;
 use ascent_dynamics::integrator::{Dopri5, Dopri5Options, OdeSystem};
 use ascent_dynamics::reference::{REFERENCE_TARGET, reference_trajectory, reference_vehicle};
 use ascent_dynamics::sixdof::rigid::{body_to_inertial, quaternion_rate, rotation_rate};
 use ascent_dynamics::sixdof::{
-    AttitudeModel, SixDof, SixDofSettings, StartState, reference_rigid_vehicle,
+    AttitudeModel, DEFAULT_TRACKING_GAIN, ReferenceTrack, SixDof, SixDofSettings, StartState,
+    reference_rigid_vehicle,
 };
 use ascent_dynamics::{
     Environment, EventKind, FlightStatus, History, LaunchSite, Mission, MissionSettings, PhaseKind,
@@ -145,4 +148,60 @@ fn perfect_tracking_reproduces_the_3dof_flight() {
     );
     assert!((out.t_s - s.t_s).abs() < 1e-3, "{} vs {}", out.t_s, s.t_s);
     assert!(dr < 1e-6 && dv < 1e-6, "dr {dr:e} dv {dv:e}");
+}
+
+#[test]
+fn the_reference_launcher_tracked_in_6dof_reaches_the_3dof_insertion() {
+    // Issue 20's limits (5 km, 10 m/s, 0.05 deg, 1 s of saturation) on the crate's
+    // reference launcher flown with TVC along its rate-limited 3DOF trajectory.
+    let vehicle = reference_vehicle().unwrap();
+    let rigid = reference_rigid_vehicle().unwrap();
+    let env = Environment::wgs84_us76();
+    let mission = Mission::try_new(
+        env.clone(),
+        LaunchSite::ANDOYA,
+        REFERENCE_TARGET,
+        MissionSettings::default(),
+    )
+    .unwrap();
+    let tv = reference_trajectory();
+    let mut history = History::with_interval(10_000, 0.1);
+    let three = mission.fly(&vehicle, &tv, Some(&mut history)).unwrap();
+    let plan = PhasePlan::dato(
+        &vehicle,
+        &tv,
+        &REFERENCE_TARGET,
+        &mission.settings().guidance,
+    )
+    .unwrap();
+    let mut settings = SixDofSettings::default();
+    settings.reference = Some(
+        ReferenceTrack::from_samples(
+            history.samples(),
+            settings.tvc.max_slew_rate_rad_s,
+            DEFAULT_TRACKING_GAIN,
+        )
+        .unwrap(),
+    );
+    let six = SixDof::try_new(&mission, &vehicle, &rigid, settings).unwrap();
+    let s = six
+        .fly_phases(
+            plan.phases(),
+            tv.chi_d_rad,
+            &six.launch_state(tv.chi_d_rad),
+            None,
+        )
+        .unwrap();
+    let dh = s.last.altitude_m - env.altitude_m(three.state.radius_m, three.state.lat_rad);
+    let dv = s.last.inertial_speed_m_s - three.eci.unwrap().v_m_s.norm();
+    let di = (s.last.inclination_rad - three.elements.unwrap().inc_rad).to_degrees();
+    println!(
+        "reference launcher tracked: {:?}, d altitude {:.3} km, d speed {dv:.3} m/s, d i {di:.5} deg, saturated {:.2} s",
+        s.status,
+        dh * 1e-3,
+        s.gimbal_saturated_s
+    );
+    assert_eq!(s.status, FlightStatus::Inserted);
+    assert!(dh.abs() < 5e3 && dv.abs() < 10.0 && di.abs() < 0.05);
+    assert!(s.gimbal_saturated_s <= 1.0);
 }
