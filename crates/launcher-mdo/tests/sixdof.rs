@@ -155,3 +155,38 @@ fn fly6dof_exits_3_with_its_reason_when_the_6dof_flight_does_not_validate() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn optimize_validate_6dof_adds_the_verdict_to_report_md() {
+    // A tiny budget (8 x 2 evaluations): whatever its verdict, the 6DOF section is written.
+    let dir = std::env::temp_dir().join(format!("validate6dof-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let mission = dir.join("tiny.toml");
+    std::fs::write(
+        &mission,
+        "[orbit]\naltitude_km = 400.0\ninclination_deg = 90.0\n[payload]\nmass_kg = 130.0\n\
+         [site]\nname = \"andoya\"\n[launcher]\nstages = 2\npropellants = [\"lox-ch4\"]\n\
+         [optimizer]\nmethod = \"genetic\"\npopulation = 8\nmax_generations = 2\nseed = 1\n",
+    )
+    .unwrap();
+    let out = dir.join("run");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_launcher-mdo"))
+        .args(["optimize", mission.to_str().unwrap(), "--out"])
+        .arg(&out)
+        .args(["--threads", "1", "--quiet", "--json", "--validate-6dof"])
+        .output()
+        .unwrap();
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let v = &doc["validation_6dof"];
+    assert!(v["feasible"].is_boolean(), "{doc}");
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(
+        md.contains("## 6DOF validation (`--validate-6dof`)"),
+        "{md}"
+    );
+    if v["dir"].is_string() {
+        assert!(out.join("sixdof").join("report6dof.json").exists());
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -187,14 +187,28 @@ pub const VALIDATION_DIR: &str = "sixdof";
 /// the `validation_6dof` block of the optimize document.
 pub fn validate_optimum(cascade: &Cascade, x: &[f64], dir: &Path) -> Result<Value, CliError> {
     let out = dir.join(VALIDATION_DIR);
-    let doc = fly_and_write(
+    let report = dir.join("report.md");
+    let name = report.display().to_string();
+    let mut text = std::fs::read_to_string(&report).map_err(|e| CliError::new(&name, e))?;
+    let doc = match fly_and_write(
         cascade,
         x,
         SixDofSettings::default(),
         Tracking::Reference,
         &out,
         "the optimum",
-    )?;
+    ) {
+        Ok(doc) => doc,
+        // The optimum cannot be flown in 6DOF: a verdict, not bad input.
+        Err(e) => {
+            text.push_str(&format!(
+                "\n## 6DOF validation (`--validate-6dof`)\n\n**Not validated**: {e}\n"
+            ));
+            launcher_mdo::report::write_atomic(&report, text.as_bytes())
+                .map_err(|e| CliError::new(&name, e))?;
+            return Ok(json!({"feasible": false, "infeasible_reasons": [e.to_string()]}));
+        }
+    };
     let passed = doc["feasible"].as_bool().unwrap_or(false);
     let num = |key: &str| doc[key].as_f64().unwrap_or(f64::NAN);
     let d = &doc["difference_from_3dof"];
@@ -205,7 +219,9 @@ pub fn validate_optimum(cascade: &Cascade, x: &[f64], dir: &Path) -> Result<Valu
          {:+.2} m/s speed, {:+.4} deg inclination (limits 5 km, 10 m/s, 0.05 deg); peak gimbal \
          {:.2} of {:.1} deg, saturated {:.2} s (limit 1 s), incidence limiter {:.2} s, peak rate \
          {:.2} deg/s, peak q-alpha {:.1} kPa deg. Outputs in `{VALIDATION_DIR}/` \
-         (report6dof.json, trajectory6dof.csv, figures).\n",
+         (report6dof.json, trajectory6dof.csv, figures). The 6DOF verdict says whether the 3DOF \
+         trajectory can be flown with TVC as the 3DOF model flew it, not whether it meets the \
+         mission (the verdict above).\n",
         if passed { "Validated" } else { "Not validated" },
         doc["flight_status"].as_str().unwrap_or("?"),
         dnum("altitude_km"),
@@ -223,9 +239,6 @@ pub fn validate_optimum(cascade: &Cascade, x: &[f64], dir: &Path) -> Result<Valu
             md.push_str(&format!("- {r}\n"));
         }
     }
-    let report = dir.join("report.md");
-    let name = report.display().to_string();
-    let mut text = std::fs::read_to_string(&report).map_err(|e| CliError::new(&name, e))?;
     text.push_str(&md);
     launcher_mdo::report::write_atomic(&report, text.as_bytes())
         .map_err(|e| CliError::new(&name, e))?;
