@@ -1,11 +1,12 @@
 //! The 6DOF adapter on the committed nominal optimum (tests/data/nominal_optimum.csv):
 //! the rigid description's masses are the 3DOF vehicle's (mass closure between the two
 //! models at every stage ignition, and each burn's points lose the stage's propellant), the
-//! centre of gravity lies inside the launcher ahead of the gimbal, and a 6DOF re-flight
-//! returns a finite report within the gimbal limit.
+//! centre of gravity lies inside the launcher ahead of the gimbal, and the 6DOF re-flight
+//! tracking the 3DOF trajectory meets issue 20's acceptance (re-evaluating the steering
+//! laws on the 6DOF state does not).
 
 use ascent_dynamics::sixdof::SixDofSettings;
-use launcher_mdo::sixdof::{ACCEPTANCE, fly_design, rigid_vehicle};
+use launcher_mdo::sixdof::{ACCEPTANCE, Tracking, fly_design, rigid_vehicle};
 use launcher_mdo::{Cascade, Mission};
 
 fn optimum() -> (Cascade, Vec<f64>) {
@@ -56,7 +57,7 @@ fn rigid_masses_close_with_the_3dof_vehicle() {
 #[test]
 fn a_6dof_re_flight_reports_finite_figures() {
     let (cascade, x) = optimum();
-    let run = fly_design(&cascade, &x, SixDofSettings::default()).unwrap();
+    let run = fly_design(&cascade, &x, SixDofSettings::default(), Tracking::Reference).unwrap();
     let r = &run.report;
     eprintln!(
         "6DOF re-flight of the committed optimum: {} d = {:?}, gimbal {:.2} deg, saturated {:.2} s, limiter {:.2} s",
@@ -81,12 +82,48 @@ fn a_6dof_re_flight_reports_finite_figures() {
     assert!(r.peak_gimbal_deg <= r.gimbal_limit_deg + 1e-3);
     assert_eq!(r.verdict.limits, ACCEPTANCE);
     assert!(!run.history.is_empty());
+    // Issue 20's acceptance, its own limits: the optimum tracked in 6DOF reaches orbit within
+    // 5 km, 10 m/s and 0.05 deg of the 3DOF insertion, no saturation beyond 1 s, every
+    // thrusting phase's attitude error settled below 0.5 deg.
+    assert_eq!(r.flight_status, "Inserted");
+    assert!(d.altitude_km.abs() < ACCEPTANCE.altitude_km, "{d:?}");
+    assert!(d.speed_m_s.abs() < ACCEPTANCE.speed_m_s, "{d:?}");
+    assert!(
+        d.inclination_deg.abs() < ACCEPTANCE.inclination_deg,
+        "{d:?}"
+    );
+    assert!(r.gimbal_saturated_s <= ACCEPTANCE.saturation_s);
+    assert!(
+        r.verdict.attitude_settled && r.verdict.passed,
+        "{:?}",
+        r.verdict
+    );
+}
+
+#[test]
+fn re_evaluating_the_pitch_step_on_the_6dof_state_lofts_the_flight() {
+    // The phases' own laws (eq. 6.2's 20 deg pitch step, not flyable at 15 kPa): the
+    // incidence limiter holds the launcher but the turn is lost (docs/models/sixdof.md).
+    let (cascade, x) = optimum();
+    let run = fly_design(
+        &cascade,
+        &x,
+        SixDofSettings::default(),
+        Tracking::SteeringLaws,
+    )
+    .unwrap();
+    let d = run.report.difference_from_3dof.unwrap();
+    eprintln!(
+        "steering laws on the 6DOF state: {} {d:?}",
+        run.report.flight_status
+    );
+    assert!(d.altitude_km > ACCEPTANCE.altitude_km, "{d:?}");
+    assert!(!run.report.verdict.passed);
 }
 
 #[test]
 fn fly6dof_exits_3_with_its_reason_when_the_6dof_flight_does_not_validate() {
-    // The committed optimum's 6DOF flight runs out of propellant before the 3DOF cutoff
-    // (docs/models/sixdof.md): a result that is not a validation must not exit 0.
+    // Exit 0 only with the verdict passed, 3 with the reasons otherwise.
     let mission =
         Mission::from_toml_str(include_str!("../../../examples/missions/nominal.toml")).unwrap();
     let (_, x) = optimum();
@@ -115,6 +152,41 @@ fn fly6dof_exits_3_with_its_reason_when_the_6dof_flight_does_not_validate() {
                 .as_array()
                 .is_some_and(|r| !r.is_empty())
         );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn optimize_validate_6dof_adds_the_verdict_to_report_md() {
+    // A tiny budget (8 x 2 evaluations): whatever its verdict, the 6DOF section is written.
+    let dir = std::env::temp_dir().join(format!("validate6dof-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let mission = dir.join("tiny.toml");
+    std::fs::write(
+        &mission,
+        "[orbit]\naltitude_km = 400.0\ninclination_deg = 90.0\n[payload]\nmass_kg = 130.0\n\
+         [site]\nname = \"andoya\"\n[launcher]\nstages = 2\npropellants = [\"lox-ch4\"]\n\
+         [optimizer]\nmethod = \"genetic\"\npopulation = 8\nmax_generations = 2\nseed = 1\n",
+    )
+    .unwrap();
+    let out = dir.join("run");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_launcher-mdo"))
+        .args(["optimize", mission.to_str().unwrap(), "--out"])
+        .arg(&out)
+        .args(["--threads", "1", "--quiet", "--json", "--validate-6dof"])
+        .output()
+        .unwrap();
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let v = &doc["validation_6dof"];
+    assert!(v["feasible"].is_boolean(), "{doc}");
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(
+        md.contains("## 6DOF validation (`--validate-6dof`)"),
+        "{md}"
+    );
+    if v["dir"].is_string() {
+        assert!(out.join("sixdof").join("report6dof.json").exists());
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
