@@ -1,6 +1,7 @@
 //! The `falcon` validation cases in full (thesis section 6.9, Fig. 6.2 and 6.3): maximizes
 //! the payload of each row of `validation/data/falcon.csv` with the trajectory-only problem
-//! (eq. 7.7, each vehicle judged by its own `[limits]`), prints the suite's case table
+//! (by default its constrained formulation under closed-loop guidance, each vehicle judged by
+//! its own `[limits]`), prints the suite's case table
 //! (payload ours and reference, signed error, above or below, the insertion band over two
 //! J2 revolutions, loads, verdict, per-vehicle and overall means beside the thesis's) and
 //! the phases, and writes two figures:
@@ -12,11 +13,13 @@
 //!   under J2 (dashed, one revolution).
 //!
 //! `cargo run --release -p validation --example falcon1 [-- [CSV] [--seeds 1,2,3]
-//! [--starts N]]`: `--seeds` also optimizes every case with each seed and prints the spread
-//! of the payload over the seeds; `--starts N` runs N CMA-ES starts instead of the suite's 8
-//! (a quicker, rougher preview: the figures then are not the suite's).
+//! [--formulation constrained|thesis] [--starts N]]`: `--seeds` also optimizes every case
+//! with each seed and prints the spread of the payload over the seeds; `--formulation
+//! thesis` runs the thesis's eq. 7.7 with eq. 6.3 instead of the suite's constrained
+//! formulation under closed-loop guidance, and `--starts N` its N CMA-ES starts instead of
+//! 8 (the figures then are not the suite's).
 
-use launcher_mdo::trajectory_only::PayloadRecipe;
+use launcher_mdo::trajectory_only::{PayloadFormulation, PayloadMethod, PayloadRecipe};
 use plotters::prelude::*;
 use std::error::Error;
 use std::path::{Path, PathBuf};
@@ -35,7 +38,8 @@ fn main() -> Result<(), Box<dyn Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mut file = root().join("validation/data/falcon.csv");
     let mut seeds: Vec<u64> = Vec::new();
-    let mut recipe = PayloadRecipe::default();
+    let mut formulation = PayloadFormulation::default();
+    let mut starts = PayloadRecipe::default().starts;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
@@ -49,11 +53,22 @@ fn main() -> Result<(), Box<dyn Error>> {
             }
             "--starts" => {
                 let n = it.next().ok_or("--starts needs a number")?;
-                recipe.starts = n.parse().map_err(|e| format!("--starts: {e}"))?;
+                starts = n.parse().map_err(|e| format!("--starts: {e}"))?;
+            }
+            "--formulation" => {
+                let name = it
+                    .next()
+                    .ok_or("--formulation needs constrained or thesis")?;
+                formulation = PayloadFormulation::from_name(name)
+                    .ok_or_else(|| format!("--formulation: unknown '{name}'"))?;
             }
             _ => file = PathBuf::from(a),
         }
     }
+    let recipe = match PayloadMethod::default_for(formulation) {
+        PayloadMethod::Thesis(r) => PayloadMethod::Thesis(PayloadRecipe { starts, ..r }),
+        constrained => constrained,
+    };
     let clock = std::time::Instant::now();
     let cases = run_cases(&file, &recipe, SEED)?;
     let wall_s = clock.elapsed().as_secs_f64();
@@ -62,9 +77,9 @@ fn main() -> Result<(), Box<dyn Error>> {
     }
     print_phases(&cases);
     println!(
-        "{} cases in {wall_s:.1} s wall ({} starts per case)",
+        "{} cases in {wall_s:.1} s wall ({})",
         cases.len(),
-        recipe.starts
+        recipe.describe()
     );
     if !seeds.is_empty() {
         print_repeatability(&file, &recipe, &cases, &seeds)?;
@@ -102,7 +117,7 @@ fn print_phases(cases: &[FalconCase]) {
 /// The payload of each case over `seeds` (plus the suite's seed): min, max, spread.
 fn print_repeatability(
     file: &Path,
-    recipe: &PayloadRecipe,
+    recipe: &PayloadMethod,
     first: &[FalconCase],
     seeds: &[u64],
 ) -> Result<(), Box<dyn Error>> {
@@ -153,7 +168,7 @@ fn payload_chart(cases: &[FalconCase], path: &Path) -> Result<(), Box<dyn Error>
         * 1.1;
     let mut chart = ChartBuilder::on(&area)
         .caption(
-            "Falcon 1 / 1e payload to circular orbits at 9.1 deg: user's guide vs model (eq. 7.7)",
+            "Falcon 1 / 1e payload to circular orbits at 9.1 deg: user's guide vs model",
             ("sans-serif", 18),
         )
         .margin(15)

@@ -3,36 +3,52 @@
 //! [`FixedVehicle`], and the `4n - 1` variables are the trajectory variables of the design
 //! layout (section 7.2 c, [`crate::design::trajectory_names`]) followed by the payload mass.
 //!
-//! The objective is eq. 7.7, `(m_reference / m_payload + I_orbit) * I_constraints`, with the
-//! orbit index of eq. 7.2 ([`OrbitIndex`]) and the same flight constraints as the cascade
-//! ([`crate::trajectory::flight_constraints`]: loads, dynamic pressure, guidance targets,
-//! the main penalty for a flight that does not reach the end of the mission). Minimizing it
-//! maximizes the payload carried into the target orbit.
+//! Two formulations ([`PayloadFormulation`]):
 //!
-//! Solver recipe ([`PayloadRecipe`]): the best of 8 IPOP-CMA-ES runs (mdo-core [`Cmaes`])
-//! from a generic start ([`PayloadProblem::start`]), then a small-step CMA-ES polish. The
-//! optimum lies on a ridge where the payload is as large as the last stage can still
-//! circularize: the orbit index (in m, m/s, deg, eq. 7.5 weights) rises steeply past it and
-//! the flight changes status (inserted / depleted) there, a kink where the projected-gradient
-//! method of mdo-core stalls; CMA-ES adapts its covariance along the ridge. The guidance
-//! constraints split the pitch programs into islands, so one run ends 1-10 % short of the
-//! best payload depending on its seed; best-of-8 brings the spread over seeds to about 1 %.
+//! - **Constrained** (default): the last stage is steered by the closed-loop linear-tangent
+//!   guidance of [`ascent_dynamics::closed_loop`] to the whole cutoff state, on the
+//!   per-phase step grid ([`ascent_dynamics::Integration::SCHEDULED`]) so that the flight is
+//!   a smooth function of the design, and the problem is posed as a constrained one
+//!   (Nocedal & Wright 2006, eq. 12.1): maximize `m_payload` subject to `g(x) >= 0`, the
+//!   closed-loop cutoff reached with propellant left (signed margin >= 0), the cutoff errors
+//!   within the mission's insertion tolerances and `I_orbit` of eq. 7.2 within the
+//!   feasibility tolerance, and the vehicle's flight limits of section 7.4 (loads, dynamic
+//!   pressure, guidance targets) ([`PayloadConstraints`]). Solver ([`ConstrainedRecipe`]):
+//!   a short CMA-ES ranked by Deb's feasibility rules (mdo-core [`Cmaes`] with
+//!   [`Ranking::Feasibility`]) from [`PayloadProblem::constrained_start`], then line-search
+//!   SQP (mdo-core [`Sqp`]) from its best point, and a last secant on the payload that
+//!   gives back the fraction of a kilogram by which the SQP iterate may miss the margin.
+//! - **Thesis**: eq. 7.7, `(m_reference / m_payload + I_orbit) * I_constraints`, with the
+//!   orbit index of eq. 7.2 ([`OrbitIndex`]) and the same flight constraints as the cascade
+//!   ([`crate::trajectory::flight_constraints`]), the insertion law of eq. 6.3 and the
+//!   adaptive integrator. Solver ([`PayloadRecipe`]): the best of 8 IPOP-CMA-ES runs from
+//!   [`PayloadProblem::start`], then a small-step CMA-ES polish. The optimum lies on a ridge
+//!   where the payload is as large as the last stage can still circularize, a kink where a
+//!   gradient method stalls; one run ends 1-10 % short of the best payload depending on its
+//!   seed; best-of-8 brings the spread over seeds to about 1 %.
+//!
+//! Eq. 7.7 is evaluated under either formulation ([`PayloadEvaluation::objective`]) so
+//! that the two are compared on one scale.
 
 use crate::aero_adapter::{AeroBuildError, TableAero, fore_geometry, geometry_table};
 use crate::design::{DesignError, TrajectoryVariables, trajectory_len, trajectory_variables};
-use crate::mission::{Bounds, ConstraintLimits, FlightSettings};
-use crate::objective::OrbitIndex;
+use crate::feasibility::DEFAULT_MAX_ORBIT_INDEX;
+use crate::mission::{
+    Bounds, ConstraintLimits, FlightSettings, InsertionGuidanceKey, IntegrationKey,
+};
+use crate::objective::{ALIGNMENT_TOLERANCE_DEG, GUIDANCE_TOLERANCE_DEG, OrbitIndex};
 use crate::site::LaunchSite;
-use crate::trajectory::{MAX_STAGES, ascent_mission, flight_constraints};
+use crate::trajectory::{MAX_STAGES, ascent_mission_with, flight_constraints};
 use crate::vehicle_file::{FairingSeparation, FixedVehicle};
 use ascent_dynamics::{
-    FairingCondition, FlightSummary, History, InsertionErrors, MissionError, PhaseKind, Stage,
-    Vehicle, VehicleError,
+    FairingCondition, FlightStatus, FlightSummary, History, InsertionErrors, MissionError,
+    PhaseKind, Stage, Vehicle, VehicleError,
 };
 use axisym_aero::AeroModel;
 use mdo_core::{
-    Cmaes, CmaesSettings, ConstraintIndex, DesignSpace, DesignVariable, EvaluationError, Executor,
-    MdoError, NoObserver, OptimResult, Problem, composite_objective,
+    Chain, Cmaes, CmaesSettings, Constrained, ConstrainedProblem, ConstraintCounts,
+    ConstraintIndex, DesignSpace, DesignVariable, EvaluationError, Executor, MdoError, NoObserver,
+    OptimResult, Problem, Ranking, Scheme, Sqp, SqpSettings, composite_objective,
 };
 use std::sync::Arc;
 use std::time::Instant;
@@ -46,6 +62,15 @@ pub const FAILURE_OBJECTIVE: f64 = 1e18;
 pub const DEFAULT_REFERENCE_FRACTION: f64 = 0.01;
 /// Payload search interval as fractions of the lift-off mass without payload.
 pub const PAYLOAD_FRACTION_BOUNDS: [f64; 2] = [0.001, 0.08];
+/// The step grid of the constrained formulation: Dormand-Prince 5 on 0.5 s steps in the
+/// first-stage phases and 2 s above (the guidance cycle), events on the dense output;
+/// twice the steps of [`ascent_dynamics::Integration::SCHEDULED`], for a fifth of its
+/// cost per flight. Its propellant margin against the adaptive integrator at rtol 1e-10 is
+/// asserted in tests/trajectory_only.rs.
+pub const PAYLOAD_GRID: ascent_dynamics::Integration = ascent_dynamics::Integration::Scheduled {
+    first_stage_step_s: 0.5,
+    upper_stage_step_s: 2.0,
+};
 /// Samples kept in the flight history of a result (every accepted step).
 pub const HISTORY_CAPACITY: usize = 20_000;
 
@@ -96,6 +121,53 @@ pub struct PayloadRequest {
     /// changed; the vehicle file's own `[limits]` replace the keys it gives
     /// ([`FixedVehicle::constraint_limits`]).
     pub limits: ConstraintLimits,
+    /// The formulation: guidance, integration and solver.
+    pub formulation: PayloadFormulation,
+}
+
+/// How the trajectory-only problem is posed and flown.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PayloadFormulation {
+    /// Closed-loop insertion guidance on the [`PAYLOAD_GRID`]; maximize `m_payload` subject
+    /// to [`PayloadConstraints`]; CMA-ES (Deb's rules) then SQP ([`ConstrainedRecipe`]).
+    #[default]
+    Constrained,
+    /// The thesis's eq. 7.7 penalty objective with the insertion law of eq. 6.3 and the
+    /// adaptive integrator; best-of-8 CMA-ES ([`PayloadRecipe`]).
+    Thesis,
+}
+
+impl PayloadFormulation {
+    /// The formulation's name (`constrained`, `thesis`), as the CLI and the JSON spell it.
+    pub fn name(self) -> &'static str {
+        match self {
+            PayloadFormulation::Constrained => "constrained",
+            PayloadFormulation::Thesis => "thesis",
+        }
+    }
+
+    /// The formulation of `name` (None for an unknown one).
+    pub fn from_name(name: &str) -> Option<Self> {
+        [PayloadFormulation::Constrained, PayloadFormulation::Thesis]
+            .into_iter()
+            .find(|f| f.name() == name)
+    }
+
+    /// The mission-file `[flight]` choices of the formulation: closed loop and the
+    /// scheduled grid, or eq. 6.3 and the adaptive integrator.
+    pub fn flight(self) -> FlightSettings {
+        match self {
+            PayloadFormulation::Constrained => FlightSettings {
+                insertion_guidance: InsertionGuidanceKey::ClosedLoop,
+                integration: IntegrationKey::Scheduled,
+            },
+            PayloadFormulation::Thesis => FlightSettings {
+                insertion_guidance: InsertionGuidanceKey::Thesis,
+                integration: IntegrationKey::Adaptive,
+            },
+        }
+    }
 }
 
 impl PayloadRequest {
@@ -108,6 +180,7 @@ impl PayloadRequest {
             site: None,
             reference_payload_kg: None,
             limits: ConstraintLimits::default(),
+            formulation: PayloadFormulation::default(),
         }
     }
 }
@@ -154,6 +227,259 @@ impl PayloadRecipe {
     /// Total evaluation budget.
     pub fn max_evaluations(&self) -> u64 {
         u64::from(self.starts) * self.evaluations_per_start + self.polish_evaluations
+    }
+}
+
+/// The solver recipe of the constrained formulation: CMA-ES ranked by Deb's feasibility
+/// rules (Deb 2000, mdo-core [`Ranking::Feasibility`]) from
+/// [`PayloadProblem::constrained_start`] for `global_evaluations`, then SQP (Nocedal &
+/// Wright Alg. 18.3, mdo-core [`Sqp`]) from the best point it found, as one mdo-core
+/// [`Chain`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConstrainedRecipe {
+    /// Evaluation budget of the global phase.
+    pub global_evaluations: u64,
+    /// Population of the global phase (None: Hansen's `4 + floor(3 ln n)`).
+    pub population: Option<usize>,
+    /// Initial CMA-ES step, unit coordinates.
+    pub sigma0: f64,
+    /// Iteration limit of the SQP polish.
+    pub sqp_iterations: u64,
+    /// Evaluation budget of the SQP polish.
+    pub sqp_evaluations: u64,
+    /// Finite-difference scheme of the SQP derivatives.
+    pub scheme: Scheme,
+    /// Evaluate populations and finite-difference batches on the rayon pool (identical
+    /// result).
+    pub parallel: bool,
+}
+
+impl Default for ConstrainedRecipe {
+    /// 200 evaluations of CMA-ES (population 10, sigma0 = 0.15), then at most 40 SQP
+    /// iterations (central differences) within 800 evaluations. On Falcon 1 at 185 km,
+    /// seeds 1-4 end within 0.2 % (docs/validation.md).
+    fn default() -> Self {
+        Self {
+            global_evaluations: 200,
+            population: Some(10),
+            sigma0: 0.15,
+            sqp_iterations: 40,
+            sqp_evaluations: 800,
+            scheme: Scheme::Central,
+            parallel: true,
+        }
+    }
+}
+
+impl ConstrainedRecipe {
+    /// Total evaluation budget.
+    pub fn max_evaluations(&self) -> u64 {
+        self.global_evaluations.saturating_add(self.sqp_evaluations)
+    }
+
+    /// The mdo-core solver of the recipe, the global phase started from `start` (physical).
+    fn solver(&self, start: Vec<f64>) -> Chain<Cmaes, Sqp> {
+        Chain {
+            global: Cmaes::new(CmaesSettings {
+                population_size: self.population,
+                sigma0: self.sigma0,
+                initial_mean: Some(start),
+                max_evaluations: self.global_evaluations,
+                max_restarts: 0,
+                ranking: Ranking::Feasibility,
+                ..CmaesSettings::default()
+            }),
+            local: Sqp::new(SqpSettings {
+                max_iterations: self.sqp_iterations,
+                max_evaluations: self.sqp_evaluations,
+                scheme: self.scheme,
+                step_tolerance: 1e-7,
+                ..SqpSettings::default()
+            }),
+        }
+    }
+}
+
+/// How a payload problem is solved: the recipe of its formulation.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PayloadMethod {
+    /// Eq. 7.7 by best-of-N CMA-ES.
+    Thesis(PayloadRecipe),
+    /// The constrained problem by CMA-ES then SQP.
+    Constrained(ConstrainedRecipe),
+}
+
+impl PayloadMethod {
+    /// The default recipe of `formulation`.
+    pub fn default_for(formulation: PayloadFormulation) -> Self {
+        match formulation {
+            PayloadFormulation::Constrained => Self::Constrained(ConstrainedRecipe::default()),
+            PayloadFormulation::Thesis => Self::Thesis(PayloadRecipe::default()),
+        }
+    }
+
+    /// The recipe in words, for reports.
+    pub fn describe(&self) -> String {
+        match self {
+            Self::Thesis(r) => format!(
+                "eq. 7.7, best of {} CMA-ES runs of {} evaluations then a CMA-ES polish of {}",
+                r.starts, r.evaluations_per_start, r.polish_evaluations
+            ),
+            Self::Constrained(r) => format!(
+                "max m_payload subject to the closed-loop cutoff and the flight limits, \
+                 CMA-ES with Deb's rules ({} evaluations) then SQP (at most {} iterations)",
+                r.global_evaluations, r.sqp_iterations
+            ),
+        }
+    }
+
+    /// Total evaluation budget.
+    pub fn max_evaluations(&self) -> u64 {
+        match self {
+            Self::Thesis(r) => r.max_evaluations(),
+            Self::Constrained(r) => r.max_evaluations(),
+        }
+    }
+}
+
+/// Payload step of the secant of the margin restoration, kg.
+pub const RESTORE_PROBE_KG: f64 = 1.0;
+/// Secant steps of the margin restoration.
+pub const RESTORE_ITERATIONS: u32 = 4;
+
+/// Scale of the propellant-margin constraint, kg (1 kg of propellant left is `g = 0.1`).
+pub const MARGIN_SCALE_KG: f64 = 10.0;
+/// Scale of the load-factor constraints, g.
+const LOAD_SCALE_G: f64 = 0.5;
+/// Scale of the dynamic-pressure constraint, Pa.
+const Q_SCALE_PA: f64 = 10e3;
+
+/// The constrained formulation of a [`PayloadProblem`] as an mdo-core
+/// [`ConstrainedProblem`]: objective `-m_payload / m_reference`, and
+/// [`PAYLOAD_INEQUALITIES`] inequalities `g >= 0`, each scaled to order one:
+///
+/// - `m_margin / 10 kg` (the closed-loop propellant margin, negative when the last stage
+///   burns out before its cutoff; continuous through zero);
+/// - `1 - (e_k / tol_k)^2` for the cutoff radius, speed, flight path angle and
+///   inclination errors against the mission's insertion tolerances
+///   ([`ascent_dynamics::InsertionTolerances`], the closed-loop meaning of an insertion);
+/// - `(n_max - n) / 0.5 g` for the axial and the normal load factor, `(q_max - q) / 10 kPa`;
+/// - `1 - (d / 1 deg)^2` for the flight path and track angles reached at the end of the
+///   primary active guidance and the commanded alpha and beta* there (section 7.4).
+///
+/// A flight that cannot be flown, or does not reach the end of the last stage's guidance
+/// (ground impact, integration failure), fails the evaluation.
+///
+/// With `relax_axial_load` the axial-load constraint is held at 1 (left out): the
+/// diagnostic solve of a vehicle whose thrust and burnout mass break its axial limit on
+/// every trajectory ([`PayloadProblem::solve_constrained`]).
+#[derive(Debug, Clone, Copy)]
+pub struct PayloadConstraints<'a> {
+    /// The problem.
+    pub problem: &'a PayloadProblem,
+    /// Leave the axial-load limit out.
+    pub relax_axial_load: bool,
+}
+
+/// Index of the axial-load constraint in [`PAYLOAD_CONSTRAINT_NAMES`].
+pub const AXIAL_LOAD_CONSTRAINT: usize = 5;
+
+/// Number of inequality constraints of [`PayloadConstraints`].
+pub const PAYLOAD_INEQUALITIES: usize = 12;
+
+/// Names of the [`PayloadConstraints`] inequalities, in order.
+pub const PAYLOAD_CONSTRAINT_NAMES: [&str; PAYLOAD_INEQUALITIES] = [
+    "propellant_margin",
+    "cutoff_radius",
+    "cutoff_speed",
+    "cutoff_flight_path_angle",
+    "cutoff_inclination",
+    "axial_load",
+    "normal_load",
+    "dynamic_pressure",
+    "primary_gamma",
+    "primary_chi",
+    "primary_alpha",
+    "primary_beta",
+];
+
+impl PayloadProblem {
+    /// The [`PayloadConstraints`] inequalities of an evaluation into `g`; None when the
+    /// flight did not reach the end of the last stage's guidance (a failed evaluation).
+    pub fn constraint_values(&self, e: &PayloadEvaluation, g: &mut [f64]) -> Option<()> {
+        let f = e.flight.as_ref().ok()?;
+        let completed = matches!(
+            f.status,
+            FlightStatus::Inserted | FlightStatus::OffTarget | FlightStatus::PropellantDepleted
+        );
+        let o = f.insertion.filter(|_| completed)?;
+        let primary = f.primary_guidance_end?;
+        let target = e.trajectory.guidance.first()?;
+        if g.len() != PAYLOAD_INEQUALITIES {
+            return None;
+        }
+        let tol = &self.ascent.settings().insertion_tolerances;
+        let band = |err: f64, tol: f64| {
+            let u = (err / tol).abs();
+            if u <= 1.0 { 1.0 - u * u } else { 2.0 - 2.0 * u }
+        };
+        let deg = |rad: f64| rad.to_degrees();
+        let wrap = |a: f64| (a + 180.0).rem_euclid(360.0) - 180.0;
+        let l = &self.limits;
+        let m = &f.maxima;
+        let values = [
+            o.propellant_margin_kg / MARGIN_SCALE_KG,
+            band(o.radius_error_m, tol.radius_m),
+            band(o.speed_error_m_s, tol.speed_m_s),
+            band(o.flight_path_angle_rad, tol.flight_path_angle_rad),
+            band(o.inclination_error_rad, tol.inclination_rad),
+            (l.max_axial_load_g - m.axial_load_factor) / LOAD_SCALE_G,
+            (l.max_normal_load_g - m.normal_load_factor) / LOAD_SCALE_G,
+            (l.max_dynamic_pressure_kpa * 1e3 - m.dynamic_pressure_pa) / Q_SCALE_PA,
+            band(
+                deg(primary.gamma_rad - target.gamma_d_rad),
+                GUIDANCE_TOLERANCE_DEG,
+            ),
+            band(
+                wrap(deg(primary.chi_rad + target.azimuth_d_rad)),
+                GUIDANCE_TOLERANCE_DEG,
+            ),
+            band(deg(primary.alpha_rad), ALIGNMENT_TOLERANCE_DEG),
+            band(deg(primary.beta_rad), ALIGNMENT_TOLERANCE_DEG),
+        ];
+        g.copy_from_slice(&values);
+        values.iter().all(|v| v.is_finite()).then_some(())
+    }
+}
+
+impl ConstrainedProblem for PayloadConstraints<'_> {
+    fn counts(&self) -> ConstraintCounts {
+        ConstraintCounts {
+            equalities: 0,
+            inequalities: PAYLOAD_INEQUALITIES,
+        }
+    }
+
+    fn evaluate(
+        &self,
+        x: &[f64],
+        _equalities: &mut [f64],
+        inequalities: &mut [f64],
+    ) -> Result<f64, EvaluationError> {
+        let p = self.problem;
+        let e = p
+            .evaluate_point(x, None)
+            .map_err(|e| EvaluationError::from(e.to_string()))?;
+        p.constraint_values(&e, inequalities)
+            .ok_or_else(|| EvaluationError::from("the flight did not reach its cutoff"))?;
+        if self.relax_axial_load {
+            inequalities[AXIAL_LOAD_CONSTRAINT] = 1.0;
+        }
+        Ok(-e.payload_kg / p.reference_payload_kg)
+    }
+
+    fn diagnostics(&self, x: &[f64]) -> Vec<(String, f64)> {
+        Problem::diagnostics(self.problem, x)
     }
 }
 
@@ -229,6 +555,10 @@ pub struct PayloadResult {
     pub run: OptimResult,
     /// Wall time of the optimization, s.
     pub wall_time_s: f64,
+    /// Constrained formulation: the best trajectory with every constraint broke the axial
+    /// limit, so the result is that of the solve without it (a diagnostic, never feasible:
+    /// `I_constraints` still counts the breach).
+    pub axial_limit_relaxed: bool,
 }
 
 /// The trajectory-only problem of one fixed vehicle and target orbit.
@@ -242,6 +572,7 @@ pub struct PayloadProblem {
     reference_payload_kg: f64,
     launch_azimuth_deg: f64,
     space: DesignSpace,
+    formulation: PayloadFormulation,
 }
 
 fn request_error(name: &'static str, message: impl Into<String>) -> PayloadError {
@@ -310,7 +641,13 @@ impl PayloadProblem {
                 )));
             }
         };
-        let ascent = ascent_mission(&site, h, i, fairing)?;
+        let mut ascent = ascent_mission_with(&site, h, i, fairing, &request.formulation.flight())?;
+        if request.formulation == PayloadFormulation::Constrained {
+            ascent = ascent.with_settings(ascent_dynamics::MissionSettings {
+                integration: PAYLOAD_GRID,
+                ..*ascent.settings()
+            })?;
+        }
         let stages = flying_stages(vehicle)?;
         let bounds = trajectory_bounds(vehicle);
         let mut vars = trajectory_variables(&bounds, n, || Ok(launch_azimuth_deg))?;
@@ -331,7 +668,37 @@ impl PayloadProblem {
             reference_payload_kg,
             launch_azimuth_deg,
             space: DesignSpace::try_new(vars).map_err(DesignError::from)?,
+            formulation: request.formulation,
         })
+    }
+
+    /// The largest `I_orbit` of eq. 7.2 of a feasible result ([`crate::feasibility`]):
+    /// [`DEFAULT_MAX_ORBIT_INDEX`] under eq. 6.3; under closed-loop guidance, whose eq. 7.2
+    /// slots hold the cutoff errors ([`crate::trajectory::orbit_errors`]), the index of the
+    /// mission's insertion tolerances (1 km, 1 m/s, 0.01 deg, 0.01 deg: about 1000, the
+    /// radius term dominating), the tolerance that makes a cutoff an insertion.
+    pub fn max_orbit_index(&self) -> f64 {
+        let s = self.ascent.settings();
+        match s.insertion_guidance {
+            ascent_dynamics::InsertionGuidance::Thesis => DEFAULT_MAX_ORBIT_INDEX,
+            ascent_dynamics::InsertionGuidance::ClosedLoop => {
+                let t = &s.insertion_tolerances;
+                self.orbit
+                    .value(&InsertionErrors {
+                        sma_m: t.radius_m,
+                        speed_m_s: t.speed_m_s,
+                        flight_path_angle_rad: t.flight_path_angle_rad,
+                        inclination_rad: t.inclination_rad,
+                        ecc: 0.0,
+                    })
+                    .unwrap_or(DEFAULT_MAX_ORBIT_INDEX)
+            }
+        }
+    }
+
+    /// The formulation the problem was built for.
+    pub fn formulation(&self) -> PayloadFormulation {
+        self.formulation
     }
 
     /// The `4n - 1` variables in SI.
@@ -366,6 +733,19 @@ impl PayloadProblem {
         Ok(self)
     }
 
+    /// The same problem flown with the mission `settings` (guidance, integration,
+    /// tolerances).
+    ///
+    /// # Errors
+    /// [`PayloadError::Trajectory`] for settings the mission refuses.
+    pub fn with_settings(
+        mut self,
+        settings: ascent_dynamics::MissionSettings,
+    ) -> Result<Self, PayloadError> {
+        self.ascent = self.ascent.with_settings(settings)?;
+        Ok(self)
+    }
+
     /// The flight limits the vehicle is judged by (the request's, with the vehicle's own).
     pub fn limits(&self) -> &ConstraintLimits {
         &self.limits
@@ -391,6 +771,31 @@ impl PayloadProblem {
         }
         x.extend(std::iter::repeat_n(0.3, n));
         x.push(self.reference_payload_kg);
+        x.iter()
+            .zip(self.space.variables())
+            .map(|(v, var)| v.clamp(var.lower(), var.upper()))
+            .collect()
+    }
+
+    /// The start of the constrained formulation's global phase (physical units), a
+    /// feasible-leaning generic gravity-turn program: a vertical rise of a quarter of the
+    /// first stage's burn, 2 s coasts, gamma_d = 70 deg on the launch azimuth, a primary
+    /// active guidance of 10 % of the guided first-stage burn (the intermediate stages
+    /// unguided), the last stage under closed-loop guidance for its whole burn, and the
+    /// smallest payload searched (the most propellant left). Nothing in it depends on the
+    /// reference payload.
+    pub fn constrained_start(&self) -> Vec<f64> {
+        let n = self.stage_count();
+        let mut x = vec![0.25 * self.vehicle.stages[0].burn_time_s];
+        x.extend(std::iter::repeat_n(2.0, n - 1));
+        for _ in 1..n {
+            x.push(70f64.to_radians());
+            x.push(self.launch_azimuth_deg.to_radians());
+        }
+        x.push(0.1);
+        x.extend(std::iter::repeat_n(0.0, n - 2));
+        x.push(1.0);
+        x.push(0.0);
         x.iter()
             .zip(self.space.variables())
             .map(|(v, var)| v.clamp(var.lower(), var.upper()))
@@ -529,7 +934,125 @@ impl PayloadProblem {
         }
         run.evaluations = evaluations;
         run.seed = seed;
-        let wall_time_s = clock.elapsed().as_secs_f64();
+        self.finish(run, clock.elapsed().as_secs_f64())
+    }
+
+    /// Maximizes the payload of the constrained formulation ([`PayloadConstraints`]) with
+    /// `recipe` (CMA-ES from [`PayloadProblem::constrained_start`], then SQP), gives back
+    /// the payload of a margin missed by a fraction of a kilogram, and re-flies the best
+    /// point with its time history.
+    ///
+    /// When the best point still breaks the axial-load limit (a vehicle whose thrust over
+    /// its burnout mass exceeds the limit whatever the trajectory, as the Falcon 1e's
+    /// printed figures, docs/validation.md), the problem is solved again without that
+    /// constraint, so that the result is the best trajectory with every other constraint
+    /// met; [`PayloadResult::axial_limit_relaxed`] says so and the verdict stays infeasible.
+    ///
+    /// # Errors
+    /// [`PayloadError::Solver`] for invalid recipe settings; [`PayloadError`] if the best
+    /// point cannot be re-evaluated.
+    pub fn solve_constrained(
+        &self,
+        recipe: &ConstrainedRecipe,
+        seed: u64,
+    ) -> Result<PayloadResult, PayloadError> {
+        let clock = Instant::now();
+        let solve = |relax_axial_load| {
+            let solver = recipe.solver(self.constrained_start());
+            let problem = Constrained(PayloadConstraints {
+                problem: self,
+                relax_axial_load,
+            });
+            Executor::new(&solver, &problem, &self.space)
+                .seed(seed)
+                .parallel(recipe.parallel)
+                .failure_objective(FAILURE_OBJECTIVE)
+                .run(&mut NoObserver)
+        };
+        let mut run = solve(false)?;
+        let mut evaluations = run.evaluations;
+        let mut g = [0.0; PAYLOAD_INEQUALITIES];
+        let breaks_axial = self
+            .evaluate_point(&run.best_point, None)
+            .ok()
+            .and_then(|e| self.constraint_values(&e, &mut g))
+            .is_some_and(|()| g[AXIAL_LOAD_CONSTRAINT] < 0.0);
+        if breaks_axial {
+            let relaxed = solve(true)?;
+            evaluations += relaxed.evaluations;
+            run = relaxed;
+        }
+        let (x, flights) = self.restore_margin(run.best_point.clone())?;
+        run.evaluations = evaluations + flights;
+        run.best_unit_point = x
+            .iter()
+            .zip(self.space.variables())
+            .map(|(&v, var)| var.to_unit(v))
+            .collect();
+        run.best_point = x;
+        let mut result = self.finish(run, clock.elapsed().as_secs_f64())?;
+        result.axial_limit_relaxed = breaks_axial;
+        Ok(result)
+    }
+
+    /// The SQP's last iterate holds its constraints to the merit function's precision, and
+    /// the propellant margin, active at the optimum, can end a fraction of a kilogram below
+    /// zero (the last stage burns out a few milliseconds before its cutoff). This gives that
+    /// payload back: secant steps on the payload alone (the margin against the point
+    /// [`RESTORE_PROBE_KG`] lighter) until the margin is >= 0, at most
+    /// [`RESTORE_ITERATIONS`] times. Returns the point and the flights flown.
+    ///
+    /// # Errors
+    /// [`PayloadError`] if a point cannot be evaluated.
+    fn restore_margin(&self, mut x: Vec<f64>) -> Result<(Vec<f64>, u64), PayloadError> {
+        let m = x.len() - 1;
+        let lower = self.space.variables()[m].lower();
+        let margin = |x: &[f64]| -> Result<Option<f64>, PayloadError> {
+            let e = self.evaluate_point(x, None)?;
+            Ok(e.flight
+                .ok()
+                .and_then(|f| f.insertion)
+                .map(|o| o.propellant_margin_kg))
+        };
+        let mut flights = 0;
+        for _ in 0..RESTORE_ITERATIONS {
+            flights += 1;
+            let Some(m0) = margin(&x)? else { break };
+            if m0 >= 0.0 {
+                break;
+            }
+            let mut lighter = x.clone();
+            lighter[m] = (x[m] - RESTORE_PROBE_KG).max(lower);
+            flights += 1;
+            let Some(m1) = margin(&lighter)? else { break };
+            let slope = (m1 - m0) / (x[m] - lighter[m]);
+            if !(slope.is_finite() && slope > 0.0) {
+                break;
+            }
+            // A step 1 % long plus a gram, so that the secant lands on the feasible side.
+            x[m] = (x[m] + 1.01 * m0 / slope - 1e-3).max(lower);
+        }
+        Ok((x, flights))
+    }
+
+    /// Solves with `method` ([`PayloadProblem::solve`] or
+    /// [`PayloadProblem::solve_constrained`]).
+    ///
+    /// # Errors
+    /// As the method's solver.
+    pub fn solve_with(
+        &self,
+        method: &PayloadMethod,
+        seed: u64,
+    ) -> Result<PayloadResult, PayloadError> {
+        match method {
+            PayloadMethod::Thesis(r) => self.solve(r, seed),
+            PayloadMethod::Constrained(r) => self.solve_constrained(r, seed),
+        }
+    }
+
+    /// The result of `run`: the best point flown again with its time history.
+    fn finish(&self, run: OptimResult, wall_time_s: f64) -> Result<PayloadResult, PayloadError> {
         let mut history = History::with_capacity(HISTORY_CAPACITY);
         let evaluation = self.evaluate_point(&run.best_point, Some(&mut history))?;
         let insertion = evaluation
@@ -558,6 +1081,7 @@ impl PayloadProblem {
             history,
             run,
             wall_time_s,
+            axial_limit_relaxed: false,
         })
     }
 }

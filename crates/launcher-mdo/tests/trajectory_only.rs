@@ -1,8 +1,12 @@
-//! The trajectory-only problem (thesis sections 6.9, 7.2, eq. 7.7) on the Falcon 1 file.
+//! The trajectory-only problem (thesis sections 6.9, 7.2) on the Falcon 1 file: the thesis's
+//! eq. 7.7 formulation and the constrained formulation under closed-loop guidance.
 
-use ascent_dynamics::FlightStatus;
+use ascent_dynamics::{FlightStatus, InsertionGuidance, Integration};
 use launcher_mdo::design::trajectory_names;
-use launcher_mdo::trajectory_only::{FAILURE_OBJECTIVE, PayloadRecipe, PayloadRequest};
+use launcher_mdo::trajectory_only::{
+    ConstrainedRecipe, FAILURE_OBJECTIVE, PAYLOAD_CONSTRAINT_NAMES, PAYLOAD_GRID,
+    PAYLOAD_INEQUALITIES, PayloadFormulation, PayloadRecipe, PayloadRequest,
+};
 use launcher_mdo::{Cascade, FixedVehicle, Mission, PayloadError, PayloadProblem};
 use mdo_core::Problem;
 
@@ -12,13 +16,24 @@ fn falcon1() -> FixedVehicle {
     FixedVehicle::from_toml_str(FALCON1).unwrap()
 }
 
-/// The 420 kg / 185 km / 9.1 deg case of IAC-08-D2.1.03.
-fn problem() -> PayloadProblem {
+/// The 420 kg / 185 km / 9.1 deg case of IAC-08-D2.1.03 in `formulation`.
+fn problem_in(formulation: PayloadFormulation) -> PayloadProblem {
     let request = PayloadRequest {
         reference_payload_kg: Some(420.0),
+        formulation,
         ..PayloadRequest::circular(185.0, 9.1)
     };
     PayloadProblem::try_new(&falcon1(), &request).unwrap()
+}
+
+/// The case in the thesis's formulation (eq. 7.7, eq. 6.3, adaptive).
+fn problem() -> PayloadProblem {
+    problem_in(PayloadFormulation::Thesis)
+}
+
+/// The case in the constrained formulation (closed loop, [`PAYLOAD_GRID`]).
+fn constrained() -> PayloadProblem {
+    problem_in(PayloadFormulation::Constrained)
 }
 
 /// A Falcon 1 trajectory found by the recipe (seed 1): t_vertical, t_coast, gamma_d,
@@ -221,4 +236,143 @@ fn a_three_stage_vehicle_has_eleven_variables_and_flies() {
         .count();
     assert_eq!(separations, 2, "{:?}", f.status);
     assert!(e.objective.is_finite());
+}
+
+#[test]
+fn the_constrained_formulation_is_the_default_and_flies_closed_loop() {
+    assert_eq!(
+        PayloadRequest::circular(185.0, 9.1).formulation,
+        PayloadFormulation::Constrained
+    );
+    let c = constrained();
+    assert_eq!(
+        c.ascent().settings().insertion_guidance,
+        InsertionGuidance::ClosedLoop
+    );
+    assert_eq!(c.ascent().settings().integration, PAYLOAD_GRID);
+    let t = problem();
+    assert_eq!(
+        t.ascent().settings().insertion_guidance,
+        InsertionGuidance::Thesis
+    );
+    assert_eq!(t.ascent().settings().integration, Integration::Adaptive);
+    assert_eq!(
+        PayloadFormulation::from_name("thesis"),
+        Some(PayloadFormulation::Thesis)
+    );
+    assert_eq!(PayloadFormulation::from_name("penalty"), None);
+    assert_eq!(PAYLOAD_CONSTRAINT_NAMES.len(), PAYLOAD_INEQUALITIES);
+}
+
+#[test]
+fn the_known_trajectory_meets_every_constraint_under_closed_loop() {
+    // The FEASIBLE program with the last stage under closed loop for 95 % of its burn:
+    // cut off on the target with propellant left, every flight limit held.
+    let p = constrained();
+    let mut x = FEASIBLE;
+    x[5] = 0.95;
+    let e = p.evaluate_point(&x, None).unwrap();
+    let mut g = [0.0; PAYLOAD_INEQUALITIES];
+    p.constraint_values(&e, &mut g).unwrap();
+    for (name, v) in PAYLOAD_CONSTRAINT_NAMES.iter().zip(g) {
+        assert!(v >= 0.0, "{name} = {v}");
+    }
+    let f = e.flight.as_ref().unwrap();
+    assert_eq!(f.status, FlightStatus::Inserted);
+    let o = f.insertion.unwrap();
+    assert!(o.cutoff && o.propellant_margin_kg > 0.0, "{o:?}");
+    // The margin constraint is the margin over its 10 kg scale.
+    assert!((g[0] - o.propellant_margin_kg / 10.0).abs() < 1e-12);
+    // Tsiolkovsky on the same trajectory: 30 kg more payload leave less propellant.
+    x[6] += 30.0;
+    let heavier = p.evaluate_point(&x, None).unwrap();
+    let o2 = heavier.flight.unwrap().insertion.unwrap();
+    assert!(o2.propellant_margin_kg < o.propellant_margin_kg, "{o2:?}");
+}
+
+#[test]
+fn the_payload_grid_flies_as_the_adaptive_integrator_at_rtol_1e_10() {
+    // The constrained formulation's grid against Dormand-Prince 5(4) at rtol = atol =
+    // 1e-10 on the same closed-loop flight: the propellant margin (the active constraint
+    // whose zero fixes the payload) within 0.1 kg, 0.02 % of the payload, and the peak
+    // loads within 1e-3 g.
+    let p = constrained();
+    let reference = p
+        .clone()
+        .with_settings(ascent_dynamics::MissionSettings {
+            integration: Integration::Adaptive,
+            rtol: 1e-10,
+            atol: 1e-10,
+            max_steps: 200_000,
+            ..*p.ascent().settings()
+        })
+        .unwrap();
+    let mut x = FEASIBLE;
+    x[5] = 0.95;
+    let a = p.evaluate_point(&x, None).unwrap().flight.unwrap();
+    let b = reference.evaluate_point(&x, None).unwrap().flight.unwrap();
+    let (ma, mb) = (
+        a.insertion.unwrap().propellant_margin_kg,
+        b.insertion.unwrap().propellant_margin_kg,
+    );
+    assert!((ma - mb).abs() < 0.1, "grid {ma} kg, adaptive {mb} kg");
+    assert!((a.maxima.axial_load_factor - b.maxima.axial_load_factor).abs() < 1e-3);
+    assert!((a.maxima.normal_load_factor - b.maxima.normal_load_factor).abs() < 1e-3);
+}
+
+#[test]
+fn a_seed_fixes_the_constrained_run_and_it_ends_feasible() {
+    let p = constrained();
+    let recipe = ConstrainedRecipe {
+        global_evaluations: 60,
+        sqp_iterations: 4,
+        ..ConstrainedRecipe::default()
+    };
+    let a = p.solve_constrained(&recipe, 3).unwrap();
+    let b = p.solve_constrained(&recipe, 3).unwrap();
+    assert_eq!(a.payload_kg, b.payload_kg);
+    assert_eq!(a.variables, b.variables);
+    // The global phase, the SQP and the margin restoration (at most 8 flights).
+    assert!(a.run.evaluations <= recipe.max_evaluations() + 8);
+    let x = &a.run.best_point;
+    assert_eq!(p.space().try_to_unit(x).unwrap(), a.run.best_unit_point);
+    let mut g = [0.0; PAYLOAD_INEQUALITIES];
+    p.constraint_values(&a.evaluation, &mut g).unwrap();
+    // Whatever the short budget reached, the margin restoration leaves no propellant
+    // missing at a cutoff that was only short of it.
+    if g.iter().skip(1).all(|&v| v >= 0.0) {
+        assert!(g[0] >= 0.0, "{g:?}");
+    }
+}
+
+/// Issue 15 acceptance: Falcon 1 at 185 km / 9.1 deg with the default constrained recipe,
+/// seeds 1-4 within 0.5 % of the best, each a feasible insertion (wall time printed; it is
+/// measured, not asserted, and docs/validation.md states the load it was measured under).
+#[test]
+#[ignore = "a measurement (about 30 s): cargo test --release -p launcher-mdo --test trajectory_only four_seeds -- --ignored --nocapture"]
+fn four_seeds_of_the_constrained_recipe_agree_within_half_a_percent() {
+    let p = constrained();
+    let mut payloads = Vec::new();
+    for seed in 1..=4 {
+        let r = p
+            .solve_constrained(&ConstrainedRecipe::default(), seed)
+            .unwrap();
+        let f = r.evaluation.flight.as_ref().unwrap();
+        eprintln!(
+            "seed {seed}: {:.2} kg, {:?}, margin {:?} kg, I_c {}, {} evaluations, {:.2} s wall",
+            r.payload_kg,
+            f.status,
+            f.insertion.map(|o| o.propellant_margin_kg),
+            r.evaluation.constraints.value(),
+            r.run.evaluations,
+            r.wall_time_s
+        );
+        assert_eq!(f.status, FlightStatus::Inserted);
+        assert_eq!(r.evaluation.constraints.value(), 1.0);
+        payloads.push(r.payload_kg);
+    }
+    let best = payloads.iter().copied().fold(f64::MIN, f64::max);
+    let worst = payloads.iter().copied().fold(f64::MAX, f64::min);
+    eprintln!("spread {:.3} %", 100.0 * (best - worst) / best);
+    assert!(best - worst <= 0.005 * best, "{payloads:?}");
 }

@@ -2,9 +2,11 @@
 //! 6.9, Fig. 6.3) against the manufacturer's payload figures.
 //!
 //! Each row names a vehicle file of `validation/vehicles/` and a circular orbit; the model
-//! maximizes the payload with eq. 7.7 (`launcher_mdo::PayloadProblem`, the row's payload
-//! as `m_reference`), judging the flight by the vehicle file's own load limits
-//! (`[limits]`, the user's guide Table 3-6), and the case error is
+//! maximizes the payload with the trajectory-only problem (`launcher_mdo::PayloadProblem`,
+//! by default its constrained formulation under closed-loop insertion guidance, the
+//! thesis's eq. 7.7 selectable; the row's payload as `m_reference`), judging the flight by
+//! the vehicle file's own load limits (`[limits]`, the user's guide Table 3-6), and the
+//! case error is
 //! `|model - reference| / reference`. The threshold is the thesis's overall mean, 6.91 %
 //! (5.46 % over 5 Falcon 1 cases, 7.71 % over 9 Falcon 1e cases); no case may miss by more
 //! than [`MAX_CASE_ERROR_PCT`]. The report also counts the cases whose trajectory carries
@@ -25,7 +27,9 @@ use ascent_dynamics::{
     OutOfRange, StopReason,
 };
 use launcher_mdo::mission::ConstraintLimits;
-use launcher_mdo::trajectory_only::{PayloadRecipe, PayloadRequest, PayloadResult};
+use launcher_mdo::trajectory_only::{
+    PayloadFormulation, PayloadMethod, PayloadRequest, PayloadResult,
+};
 use launcher_mdo::{FixedVehicle, PayloadProblem};
 use orbit_elements::StateVector;
 use serde::Deserialize;
@@ -262,7 +266,9 @@ impl FalconCase {
         if !self.in_band() {
             missed.push("orbit missed");
         }
-        if !self.within_limits() {
+        if self.result.axial_limit_relaxed {
+            missed.push("axial limit broken on every trajectory");
+        } else if !self.within_limits() {
             missed.push("limits exceeded");
         }
         format!("NOT A SOLUTION ({})", missed.join(", "))
@@ -276,20 +282,20 @@ fn model_error(case: &str, e: impl std::fmt::Display) -> ValidationError {
     }
 }
 
-/// Optimizes every row of `file` with `recipe` and `seed` (the suite uses [`SEED`]) and
-/// coasts each inserted state [`REVOLUTIONS`] revolutions under J2.
+/// Optimizes every row of `file` with `method` (its formulation's) and `seed` (the suite
+/// uses [`SEED`]) and coasts each inserted state [`REVOLUTIONS`] revolutions under J2.
 ///
 /// # Errors
 /// [`ValidationError`] for an unreadable file or vehicle, or a case the model refuses.
 pub fn run_cases(
     file: &Path,
-    recipe: &PayloadRecipe,
+    method: &PayloadMethod,
     seed: u64,
 ) -> Result<Vec<FalconCase>, ValidationError> {
     let rows: Vec<Row> = crate::read_rows(file)?;
     let vehicles = data_path("vehicles");
     rows.into_iter()
-        .map(|row| fly(row, &vehicles, recipe, seed))
+        .map(|row| fly(row, &vehicles, method, seed))
         .collect()
 }
 
@@ -297,7 +303,7 @@ pub fn run_cases(
 fn fly(
     row: Row,
     vehicles: &Path,
-    recipe: &PayloadRecipe,
+    method: &PayloadMethod,
     seed: u64,
 ) -> Result<FalconCase, ValidationError> {
     let case = format!(
@@ -312,11 +318,15 @@ fn fly(
     let vehicle = FixedVehicle::from_toml_str(&text).map_err(|e| model_error(&case, e))?;
     let request = PayloadRequest {
         reference_payload_kg: Some(row.ref_payload_kg),
+        formulation: match method {
+            PayloadMethod::Thesis(_) => PayloadFormulation::Thesis,
+            PayloadMethod::Constrained(_) => PayloadFormulation::Constrained,
+        },
         ..PayloadRequest::circular(row.altitude_km, row.inclination_deg)
     };
     let problem = PayloadProblem::try_new(&vehicle, &request).map_err(|e| model_error(&case, e))?;
     let result = problem
-        .solve(recipe, seed)
+        .solve_with(method, seed)
         .map_err(|e| model_error(&case, e))?;
     let flight = result
         .evaluation
@@ -533,10 +543,8 @@ impl Suite for Falcon {
         "data/falcon.csv"
     }
     fn run(&self, file: &Path) -> Result<SuiteReport, ValidationError> {
-        Ok(report(
-            file,
-            &run_cases(file, &PayloadRecipe::default(), SEED)?,
-        ))
+        let method = PayloadMethod::default_for(PayloadFormulation::default());
+        Ok(report(file, &run_cases(file, &method, SEED)?))
     }
 }
 

@@ -1,14 +1,20 @@
 //! `launcher-mdo payload VEHICLE.toml --altitude-km H --inclination-deg I [--site NAME]
-//! [--reference-payload-kg M] [--seed N] [--starts N] [--out DIR] [--json]`: the largest
-//! payload a fixed launcher carries into a circular orbit, and its trajectory (thesis
-//! sections 6.9 and 7.2, eq. 7.7); with `--out`, the report and figures of `optimize`
+//! [--reference-payload-kg M] [--formulation constrained|thesis] [--seed N] [--starts N]
+//! [--out DIR] [--json]`: the largest payload a fixed launcher carries into a circular
+//! orbit, and its trajectory (thesis sections 6.9 and 7.2); by default the constrained
+//! formulation under closed-loop guidance, `--formulation thesis` for eq. 7.7 with eq. 6.3
+//! ([`launcher_mdo::trajectory_only`]); with `--out`, the report and figures of `optimize`
 //! (docs/report.md). The vehicle file format is docs/vehicle-file.md.
 
 use super::CliError;
 use super::output::display_path;
-use launcher_mdo::feasibility::{DEFAULT_MAX_ORBIT_INDEX, Outcome, Verdict};
-use launcher_mdo::report::{ReportError, write_payload_run};
-use launcher_mdo::trajectory_only::{PayloadRecipe, PayloadRequest, PayloadResult};
+use launcher_mdo::feasibility::{Outcome, Verdict};
+use launcher_mdo::report::{
+    InsertionOrbitReport, InsertionOutcomeReport, ReportError, write_payload_run,
+};
+use launcher_mdo::trajectory_only::{
+    PayloadFormulation, PayloadMethod, PayloadRecipe, PayloadRequest, PayloadResult,
+};
 use launcher_mdo::{FixedVehicle, LaunchSite, PayloadError, PayloadProblem};
 use serde_json::{Value, json};
 use std::path::PathBuf;
@@ -33,8 +39,12 @@ pub struct Args {
     /// Seed that fixes the run.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Independent CMA-ES runs before the polish (6000 evaluations each; fewer is faster and
-    /// less repeatable).
+    /// `constrained` (closed-loop guidance, CMA-ES then SQP; default) or `thesis` (eq. 7.7
+    /// with eq. 6.3, best-of-N CMA-ES).
+    #[arg(long, default_value = "constrained")]
+    pub formulation: String,
+    /// Independent CMA-ES runs before the polish, thesis formulation (6000 evaluations
+    /// each; fewer is faster and less repeatable).
     #[arg(long, default_value_t = PayloadRecipe::default().starts)]
     pub starts: u32,
     /// Output directory (created): report.json, report.md, trajectory.csv, figures/.
@@ -59,9 +69,19 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
         })?),
         None => None,
     };
+    let formulation = PayloadFormulation::from_name(&args.formulation).ok_or_else(|| {
+        CliError::new(
+            "--formulation",
+            format!(
+                "unknown formulation '{}' (constrained, thesis)",
+                args.formulation
+            ),
+        )
+    })?;
     let request = PayloadRequest {
         site,
         reference_payload_kg: args.reference_payload_kg,
+        formulation,
         ..PayloadRequest::circular(args.altitude_km, args.inclination_deg)
     };
     let problem =
@@ -74,14 +94,19 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
         std::fs::create_dir_all(out)
             .map_err(|e| CliError::new("--out", format!("{}: {e}", out.display())))?;
     }
-    let recipe = PayloadRecipe {
-        starts: args.starts,
-        ..PayloadRecipe::default()
+    let recipe = match PayloadMethod::default_for(formulation) {
+        PayloadMethod::Thesis(r) => PayloadMethod::Thesis(PayloadRecipe {
+            starts: args.starts,
+            ..r
+        }),
+        constrained => constrained,
     };
-    let result = problem.solve(&recipe, args.seed).map_err(|e| match e {
-        PayloadError::Solver(_) => CliError::new("--starts", e),
-        other => CliError::new(&file, other),
-    })?;
+    let result = problem
+        .solve_with(&recipe, args.seed)
+        .map_err(|e| match e {
+            PayloadError::Solver(_) => CliError::new("--starts", e),
+            other => CliError::new(&file, other),
+        })?;
     let mut value = report(&problem, &request, &result);
     if let Some(out) = &args.out {
         let written =
@@ -147,7 +172,7 @@ pub fn report(problem: &PayloadProblem, request: &PayloadRequest, r: &PayloadRes
         &Outcome::from(e),
         problem.ascent().env(),
         request.altitude_km,
-        DEFAULT_MAX_ORBIT_INDEX,
+        problem.max_orbit_index(),
     );
     let variables: serde_json::Map<String, Value> = r
         .variables
@@ -156,6 +181,8 @@ pub fn report(problem: &PayloadProblem, request: &PayloadRequest, r: &PayloadRes
         .collect();
     json!({
         "vehicle": r.vehicle,
+        "formulation": problem.formulation().name(),
+        "axial_limit_relaxed": r.axial_limit_relaxed,
         "payload_kg": r.payload_kg,
         "reference_payload_kg": r.reference_payload_kg,
         "objective": e.objective,
@@ -166,6 +193,17 @@ pub fn report(problem: &PayloadProblem, request: &PayloadRequest, r: &PayloadRes
         "feasible": verdict.feasible,
         "infeasible_reasons": verdict.infeasible_reasons,
         "insertion": r.insertion,
+        "insertion_orbit": e
+            .flight
+            .as_ref()
+            .ok()
+            .and_then(|s| InsertionOrbitReport::of(s, problem.ascent().env())),
+        "insertion_outcome": e
+            .flight
+            .as_ref()
+            .ok()
+            .and_then(|s| s.insertion)
+            .map(InsertionOutcomeReport::from),
         "trajectory_variables": variables,
         "phases": r.phases.iter().map(|p| json!({
             "phase": format!("{:?}", p.kind),

@@ -347,9 +347,10 @@ pub fn render_payload(report: &PayloadReport, figures: &[FigureLink]) -> String 
     let _ = writeln!(s, "\n## Run\n");
     let _ = writeln!(
         s,
-        "Best of {} CMA-ES runs then a polish (`{}`), seed {}, {} evaluations ({} failed), \
-         {} s wall time, best run stopped by {}.",
-        r.starts,
+        "{} formulation: {} (`{}`), seed {}, {} evaluations ({} failed), \
+         {} s wall time, stopped by {}.",
+        r.formulation,
+        r.method,
         r.solver,
         r.seed,
         r.evaluations,

@@ -8,8 +8,8 @@
 use super::flight_record::{self, PhaseSpan, TrajectoryPoint};
 use super::summary::{DesignMap, FlightOutcome, Indices};
 use super::{FigureLink, ReportError, figure_dir, markdown, time_history_figures, write_outputs};
-use crate::feasibility::{DEFAULT_MAX_ORBIT_INDEX, Outcome, Verdict};
-use crate::trajectory_only::{PayloadProblem, PayloadRecipe, PayloadRequest, PayloadResult};
+use crate::feasibility::{Outcome, Verdict};
+use crate::trajectory_only::{PayloadMethod, PayloadProblem, PayloadRequest, PayloadResult};
 use crate::vehicle_file::FixedStage;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -128,8 +128,16 @@ pub struct PayloadReport {
     /// Trajectory flights flown by this process (every flight of the run, the report's
     /// re-flight included).
     pub trajectory_flights: u64,
-    /// Independent CMA-ES runs before the polish.
-    pub starts: u32,
+    /// The formulation (`constrained`, `thesis`; docs/models/trajectory-only.md).
+    pub formulation: String,
+    /// The solver recipe in words.
+    pub method: String,
+    /// The best trajectory broke the axial limit with every constraint, and the result is
+    /// that of the solve without it ([`PayloadResult::axial_limit_relaxed`]).
+    pub axial_limit_relaxed: bool,
+    /// Independent CMA-ES runs before the polish (the thesis formulation's recipe only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub starts: Option<u32>,
     /// Wall-clock time of the optimization, s.
     pub wall_time_s: f64,
     /// Seed of the run.
@@ -153,7 +161,7 @@ pub struct PayloadWritten {
     pub files: Vec<PathBuf>,
 }
 
-/// Writes the report of `result` (the solution of `problem` for `request` with `recipe`)
+/// Writes the report of `result` (the solution of `problem` for `request` with `method`)
 /// into `dir`: `report.json`, `report.md`, `trajectory.csv` and `figures/*.svg` (the time
 /// histories). The best point is flown again with the report's recording interval.
 ///
@@ -163,7 +171,7 @@ pub fn write_payload_run(
     dir: &Path,
     problem: &PayloadProblem,
     request: &PayloadRequest,
-    recipe: &PayloadRecipe,
+    method: &PayloadMethod,
     result: &PayloadResult,
 ) -> Result<PayloadWritten, ReportError> {
     let mut history = flight_record::recorder();
@@ -183,7 +191,7 @@ pub fn write_payload_run(
         &Outcome::from(&e),
         env,
         request.altitude_km,
-        DEFAULT_MAX_ORBIT_INDEX,
+        problem.max_orbit_index(),
     );
     let mut flight = FlightOutcome::of(&e.flight, e.insertion, phases, history.truncated(), env);
     flight.flight_status = verdict.flight_label.clone();
@@ -210,7 +218,13 @@ pub fn write_payload_run(
         evaluations: result.run.evaluations,
         failed_evaluations: result.run.failed_evaluations,
         trajectory_flights: ascent_dynamics::flights_flown(),
-        starts: recipe.starts,
+        formulation: problem.formulation().name().to_string(),
+        method: method.describe(),
+        axial_limit_relaxed: result.axial_limit_relaxed,
+        starts: match method {
+            PayloadMethod::Thesis(r) => Some(r.starts),
+            PayloadMethod::Constrained(_) => None,
+        },
         wall_time_s: result.wall_time_s,
         seed: result.run.seed,
         solver: result.run.solver.clone(),
