@@ -161,11 +161,20 @@ fn colour(vehicle: &str) -> RGBColor {
 fn payload_chart(cases: &[FalconCase], path: &Path) -> Result<(), Box<dyn Error>> {
     let area = SVGBackend::new(path, (900, 600)).into_drawing_area();
     area.fill(&WHITE)?;
+    // A case whose payload did not separate in the band has no payload to compare: it is
+    // marked on the reference curve (a cross) and kept out of the scale and the model curve.
+    let in_band = |c: &FalconCase| c.inserted() && c.in_band();
     let top = cases
         .iter()
-        .map(|c| c.reference_kg.max(c.result.payload_kg))
+        .map(|c| {
+            if in_band(c) {
+                c.reference_kg.max(c.result.payload_kg)
+            } else {
+                c.reference_kg
+            }
+        })
         .fold(0.0, f64::max)
-        * 1.1;
+        * 1.15;
     let mut chart = ChartBuilder::on(&area)
         .caption(
             "Falcon 1 / 1e payload to circular orbits at 9.1 deg: user's guide vs model",
@@ -191,6 +200,7 @@ fn payload_chart(cases: &[FalconCase], path: &Path) -> Result<(), Box<dyn Error>
             of.iter().map(|c| (c.altitude_km, c.reference_kg)).collect();
         let ours: Vec<(f64, f64)> = of
             .iter()
+            .filter(|c| in_band(c))
             .map(|c| (c.altitude_km, c.result.payload_kg))
             .collect();
         chart
@@ -210,10 +220,10 @@ fn payload_chart(cases: &[FalconCase], path: &Path) -> Result<(), Box<dyn Error>
                 col.mix(0.8).stroke_width(1),
             ))?
             .label(format!(
-                "{v}: model (filled: solution; hollow: not a solution)"
+                "{v}: model (filled: solution; hollow: not a solution; x: no insertion in the band)"
             ))
             .legend(move |(x, y)| Circle::new((x + 10, y), 5, col.stroke_width(2)));
-        chart.draw_series(of.iter().map(|c| {
+        chart.draw_series(of.iter().filter(|c| in_band(c)).map(|c| {
             let style = if c.is_solution() {
                 col.filled()
             } else {
@@ -221,10 +231,22 @@ fn payload_chart(cases: &[FalconCase], path: &Path) -> Result<(), Box<dyn Error>
             };
             Circle::new((c.altitude_km, c.result.payload_kg), 6, style)
         }))?;
-        chart.draw_series(of.iter().map(|c| {
+        chart.draw_series(of.iter().filter(|c| in_band(c)).map(|c| {
             Text::new(
                 format!("{:+.1} %", c.signed_error_pct()),
                 (c.altitude_km + 12.0, c.result.payload_kg + 0.02 * top),
+                ("sans-serif", 12).into_font().color(&col),
+            )
+        }))?;
+        chart.draw_series(
+            of.iter()
+                .filter(|c| !in_band(c))
+                .map(|c| Cross::new((c.altitude_km, c.reference_kg), 8, col.stroke_width(2))),
+        )?;
+        chart.draw_series(of.iter().filter(|c| !in_band(c)).map(|c| {
+            Text::new(
+                "no insertion",
+                (c.altitude_km - 40.0, c.reference_kg - 0.05 * top),
                 ("sans-serif", 12).into_font().color(&col),
             )
         }))?;
@@ -260,16 +282,14 @@ fn altitude_chart(cases: &[FalconCase], vehicle: &str, path: &Path) -> Result<()
         })?;
         series.push((c, flight, coast));
     }
+    // The scale of the targets and of the in-band coasts: a missed orbit leaves the chart
+    // (its band is in the legend).
     let t_max = series
         .iter()
+        .filter(|(c, _, _)| c.in_band())
         .filter_map(|(_, _, coast)| coast.last().map(|p| p.0))
         .fold(0.0, f64::max);
-    let h_max = series
-        .iter()
-        .flat_map(|(_, f, k)| f.iter().chain(k))
-        .map(|p| p.1)
-        .fold(0.0, f64::max)
-        * 1.45;
+    let h_max = of.iter().map(|c| c.altitude_km).fold(0.0, f64::max) * 1.45;
     let area = SVGBackend::new(path, (1000, 620)).into_drawing_area();
     area.fill(&WHITE)?;
     let mut chart = ChartBuilder::on(&area)

@@ -1,5 +1,5 @@
-//! End-to-end test of `payload --out DIR` on the Falcon 1 vehicle file with a small budget
-//! (one CMA-ES start and the polish, about 12,000 evaluations): the report, the trajectory
+//! End-to-end test of `payload --out DIR` on the Falcon 1 vehicle file with the default
+//! constrained formulation (CMA-ES then SQP, under a thousand evaluations): the report, the trajectory
 //! and the time-history figures are written, report.json has its documented keys with
 //! finite values obeying mass closure and vis-viva, and a bad `--out` exits 2 with one line.
 
@@ -35,15 +35,7 @@ fn falcon1_185km_args(out: &str) -> Vec<&str> {
         FALCON1,
         "185",
         "9.1",
-        &[
-            "--reference-payload-kg",
-            "420",
-            "--starts",
-            "1",
-            "--out",
-            out,
-            "--json",
-        ],
+        &["--reference-payload-kg", "420", "--out", out, "--json"],
     )
 }
 
@@ -88,7 +80,11 @@ fn payload_out_writes_the_report_trajectory_and_figures() {
         num(&r, key);
     }
     assert!(num(&r, "constraints_index") >= 1.0);
-    assert!(r["evaluations"].as_u64().unwrap() > 1_000);
+    assert!(r["evaluations"].as_u64().unwrap() > 200);
+    assert_eq!(r["formulation"], "constrained");
+    assert_eq!(r["axial_limit_relaxed"], false);
+    // The default recipe's result is a solution (Falcon 1 flies at 5.8 g of its 7.65 g).
+    assert_eq!(r["feasible"], true, "{r}");
     assert_eq!(r["seed"].as_u64(), Some(1));
     // Mass closure: lift-off = stages + fairing + adapter + payload.
     let stages = r["stages"].as_array().unwrap();
