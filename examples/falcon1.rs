@@ -308,23 +308,35 @@ fn altitude_chart(cases: &[FalconCase], vehicle: &str, path: &Path) -> Result<()
         .x_label_formatter(&|v| format!("{v:.0}"))
         .y_label_formatter(&|v| format!("{v:.0}"))
         .draw()?;
+    // A coast is drawn until it first leaves the chart (a missed orbit falls below the
+    // ground or climbs past the scale), not clamped along its edges; the launcher's
+    // flights end at separation, inside the scale of the targets.
+    let inside = |p: &&(f64, f64)| p.0 <= t_max && (0.0..=h_max).contains(&p.1);
     let n = series.len().max(1);
     for (k, (c, flight, coast)) in series.iter().enumerate() {
+        let coast: Curve = coast.iter().take_while(inside).copied().collect();
         let col = HSLColor(k as f64 / n as f64 * 0.85, 0.75, 0.42);
         chart
             .draw_series(LineSeries::new(flight.iter().copied(), col.stroke_width(2)))?
-            .label(format!(
-                "{:.0} km: {:.0} kg, band {:.1}-{:.1} km{}",
-                c.altitude_km,
-                c.result.payload_kg,
-                c.band.min_altitude_km,
-                c.band.max_altitude_km,
-                if c.is_solution() {
-                    ""
-                } else {
-                    " (not a solution)"
-                }
-            ))
+            .label(if c.inserted() && c.in_band() {
+                format!(
+                    "{:.0} km: {:.0} kg, band {:.1}-{:.1} km{}",
+                    c.altitude_km,
+                    c.result.payload_kg,
+                    c.band.min_altitude_km,
+                    c.band.max_altitude_km,
+                    if c.is_solution() {
+                        ""
+                    } else {
+                        " (not a solution)"
+                    }
+                )
+            } else {
+                format!(
+                    "{:.0} km: no insertion in the band (flown {:.0} to {:.0} km)",
+                    c.altitude_km, c.band.min_altitude_km, c.band.max_altitude_km
+                )
+            })
             .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], col.stroke_width(2)));
         chart.draw_series(DashedLineSeries::new(
             coast.iter().copied(),

@@ -6,13 +6,12 @@
 //! Two formulations ([`PayloadFormulation`]):
 //!
 //! - **Constrained** (default): the last stage is steered by the closed-loop linear-tangent
-//!   guidance of [`ascent_dynamics::closed_loop`] to the whole cutoff state, on the
-//!   per-phase step grid ([`ascent_dynamics::Integration::SCHEDULED`]) so that the flight is
-//!   a smooth function of the design, and the problem is posed as a constrained one
-//!   (Nocedal & Wright 2006, eq. 12.1): maximize `m_payload` subject to `g(x) >= 0`, the
-//!   closed-loop cutoff reached with propellant left (signed margin >= 0), the cutoff errors
-//!   within the mission's insertion tolerances and `I_orbit` of eq. 7.2 within the
-//!   feasibility tolerance, and the vehicle's flight limits of section 7.4 (loads, dynamic
+//!   guidance of [`ascent_dynamics::closed_loop`] to the whole cutoff state, on a fixed
+//!   per-phase step grid ([`PAYLOAD_GRID`]) so that the flight is a smooth function of the
+//!   design, and the problem is posed as a constrained one (Nocedal & Wright 2006,
+//!   eq. 12.1): maximize `m_payload` subject to `g(x) >= 0`, the closed-loop cutoff reached
+//!   with propellant left (signed margin >= 0), the cutoff errors within the mission's
+//!   insertion tolerances, and the vehicle's flight limits of section 7.4 (loads, dynamic
 //!   pressure, guidance targets) ([`PayloadConstraints`]). Solver ([`ConstrainedRecipe`]):
 //!   a short CMA-ES ranked by Deb's feasibility rules (mdo-core [`Cmaes`] with
 //!   [`Ranking::Feasibility`]) from [`PayloadProblem::constrained_start`], then line-search
@@ -64,9 +63,11 @@ pub const DEFAULT_REFERENCE_FRACTION: f64 = 0.01;
 pub const PAYLOAD_FRACTION_BOUNDS: [f64; 2] = [0.001, 0.08];
 /// The step grid of the constrained formulation: Dormand-Prince 5 on 0.5 s steps in the
 /// first-stage phases and 2 s above (the guidance cycle), events on the dense output;
-/// twice the steps of [`ascent_dynamics::Integration::SCHEDULED`], for a fifth of its
-/// cost per flight. Its propellant margin against the adaptive integrator at rtol 1e-10 is
-/// asserted in tests/trajectory_only.rs.
+/// steps twice as long as those of [`ascent_dynamics::Integration::SCHEDULED`] (half as
+/// many; a Falcon 1 flight cost 2.7-2.9 ms against 7.9 ms, measured under load). Its
+/// propellant margin and peak loads against the adaptive integrator at rtol 1e-10 are
+/// asserted in tests/trajectory_only.rs (the lateral peak reads up to 1 % low: it is
+/// sampled at the step ends).
 pub const PAYLOAD_GRID: ascent_dynamics::Integration = ascent_dynamics::Integration::Scheduled {
     first_stage_step_s: 0.5,
     upper_stage_step_s: 2.0,
