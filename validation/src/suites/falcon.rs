@@ -537,7 +537,7 @@ impl Suite for Falcon {
         "falcon"
     }
     fn description(&self) -> &'static str {
-        "trajectory-only payload optimization (eq. 7.7) of fixed launchers vs. manufacturers' figures"
+        "trajectory-only payload optimization (constrained, closed-loop guidance; eq. 7.7 selectable) of fixed launchers vs. manufacturers' figures"
     }
     fn default_file(&self) -> &'static str {
         "data/falcon.csv"
