@@ -1,6 +1,7 @@
 //! The `falcon` validation cases in full (thesis section 6.9, Fig. 6.2 and 6.3): maximizes
 //! the payload of each row of `validation/data/falcon.csv` with the trajectory-only problem
-//! (eq. 7.7, each vehicle judged by its own `[limits]`), prints the suite's case table
+//! (by default its constrained formulation under closed-loop guidance, each vehicle judged by
+//! its own `[limits]`), prints the suite's case table
 //! (payload ours and reference, signed error, above or below, the insertion band over two
 //! J2 revolutions, loads, verdict, per-vehicle and overall means beside the thesis's) and
 //! the phases, and writes two figures:
@@ -12,11 +13,13 @@
 //!   under J2 (dashed, one revolution).
 //!
 //! `cargo run --release -p validation --example falcon1 [-- [CSV] [--seeds 1,2,3]
-//! [--starts N]]`: `--seeds` also optimizes every case with each seed and prints the spread
-//! of the payload over the seeds; `--starts N` runs N CMA-ES starts instead of the suite's 8
-//! (a quicker, rougher preview: the figures then are not the suite's).
+//! [--formulation constrained|thesis] [--starts N]]`: `--seeds` also optimizes every case
+//! with each seed and prints the spread of the payload over the seeds; `--formulation
+//! thesis` runs the thesis's eq. 7.7 with eq. 6.3 instead of the suite's constrained
+//! formulation under closed-loop guidance, and `--starts N` its N CMA-ES starts instead of
+//! 8 (the figures then are not the suite's).
 
-use launcher_mdo::trajectory_only::PayloadRecipe;
+use launcher_mdo::trajectory_only::{PayloadFormulation, PayloadMethod, PayloadRecipe};
 use plotters::prelude::*;
 use std::error::Error;
 use std::path::{Path, PathBuf};
@@ -35,7 +38,8 @@ fn main() -> Result<(), Box<dyn Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mut file = root().join("validation/data/falcon.csv");
     let mut seeds: Vec<u64> = Vec::new();
-    let mut recipe = PayloadRecipe::default();
+    let mut formulation = PayloadFormulation::default();
+    let mut starts = PayloadRecipe::default().starts;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
@@ -49,11 +53,22 @@ fn main() -> Result<(), Box<dyn Error>> {
             }
             "--starts" => {
                 let n = it.next().ok_or("--starts needs a number")?;
-                recipe.starts = n.parse().map_err(|e| format!("--starts: {e}"))?;
+                starts = n.parse().map_err(|e| format!("--starts: {e}"))?;
+            }
+            "--formulation" => {
+                let name = it
+                    .next()
+                    .ok_or("--formulation needs constrained or thesis")?;
+                formulation = PayloadFormulation::from_name(name)
+                    .ok_or_else(|| format!("--formulation: unknown '{name}'"))?;
             }
             _ => file = PathBuf::from(a),
         }
     }
+    let recipe = match PayloadMethod::default_for(formulation) {
+        PayloadMethod::Thesis(r) => PayloadMethod::Thesis(PayloadRecipe { starts, ..r }),
+        constrained => constrained,
+    };
     let clock = std::time::Instant::now();
     let cases = run_cases(&file, &recipe, SEED)?;
     let wall_s = clock.elapsed().as_secs_f64();
@@ -62,9 +77,9 @@ fn main() -> Result<(), Box<dyn Error>> {
     }
     print_phases(&cases);
     println!(
-        "{} cases in {wall_s:.1} s wall ({} starts per case)",
+        "{} cases in {wall_s:.1} s wall ({})",
         cases.len(),
-        recipe.starts
+        recipe.describe()
     );
     if !seeds.is_empty() {
         print_repeatability(&file, &recipe, &cases, &seeds)?;
@@ -102,7 +117,7 @@ fn print_phases(cases: &[FalconCase]) {
 /// The payload of each case over `seeds` (plus the suite's seed): min, max, spread.
 fn print_repeatability(
     file: &Path,
-    recipe: &PayloadRecipe,
+    recipe: &PayloadMethod,
     first: &[FalconCase],
     seeds: &[u64],
 ) -> Result<(), Box<dyn Error>> {
@@ -146,14 +161,23 @@ fn colour(vehicle: &str) -> RGBColor {
 fn payload_chart(cases: &[FalconCase], path: &Path) -> Result<(), Box<dyn Error>> {
     let area = SVGBackend::new(path, (900, 600)).into_drawing_area();
     area.fill(&WHITE)?;
+    // A case whose payload did not separate in the band has no payload to compare: it is
+    // marked on the reference curve (a cross) and kept out of the scale and the model curve.
+    let in_band = |c: &FalconCase| c.inserted() && c.in_band();
     let top = cases
         .iter()
-        .map(|c| c.reference_kg.max(c.result.payload_kg))
+        .map(|c| {
+            if in_band(c) {
+                c.reference_kg.max(c.result.payload_kg)
+            } else {
+                c.reference_kg
+            }
+        })
         .fold(0.0, f64::max)
-        * 1.1;
+        * 1.15;
     let mut chart = ChartBuilder::on(&area)
         .caption(
-            "Falcon 1 / 1e payload to circular orbits at 9.1 deg: user's guide vs model (eq. 7.7)",
+            "Falcon 1 / 1e payload to circular orbits at 9.1 deg: user's guide vs model",
             ("sans-serif", 18),
         )
         .margin(15)
@@ -176,6 +200,7 @@ fn payload_chart(cases: &[FalconCase], path: &Path) -> Result<(), Box<dyn Error>
             of.iter().map(|c| (c.altitude_km, c.reference_kg)).collect();
         let ours: Vec<(f64, f64)> = of
             .iter()
+            .filter(|c| in_band(c))
             .map(|c| (c.altitude_km, c.result.payload_kg))
             .collect();
         chart
@@ -195,10 +220,10 @@ fn payload_chart(cases: &[FalconCase], path: &Path) -> Result<(), Box<dyn Error>
                 col.mix(0.8).stroke_width(1),
             ))?
             .label(format!(
-                "{v}: model (filled: solution; hollow: not a solution)"
+                "{v}: model (filled: solution; hollow: not a solution; x: no insertion in the band)"
             ))
             .legend(move |(x, y)| Circle::new((x + 10, y), 5, col.stroke_width(2)));
-        chart.draw_series(of.iter().map(|c| {
+        chart.draw_series(of.iter().filter(|c| in_band(c)).map(|c| {
             let style = if c.is_solution() {
                 col.filled()
             } else {
@@ -206,10 +231,22 @@ fn payload_chart(cases: &[FalconCase], path: &Path) -> Result<(), Box<dyn Error>
             };
             Circle::new((c.altitude_km, c.result.payload_kg), 6, style)
         }))?;
-        chart.draw_series(of.iter().map(|c| {
+        chart.draw_series(of.iter().filter(|c| in_band(c)).map(|c| {
             Text::new(
                 format!("{:+.1} %", c.signed_error_pct()),
                 (c.altitude_km + 12.0, c.result.payload_kg + 0.02 * top),
+                ("sans-serif", 12).into_font().color(&col),
+            )
+        }))?;
+        chart.draw_series(
+            of.iter()
+                .filter(|c| !in_band(c))
+                .map(|c| Cross::new((c.altitude_km, c.reference_kg), 8, col.stroke_width(2))),
+        )?;
+        chart.draw_series(of.iter().filter(|c| !in_band(c)).map(|c| {
+            Text::new(
+                "no insertion",
+                (c.altitude_km - 40.0, c.reference_kg - 0.05 * top),
                 ("sans-serif", 12).into_font().color(&col),
             )
         }))?;
@@ -245,16 +282,14 @@ fn altitude_chart(cases: &[FalconCase], vehicle: &str, path: &Path) -> Result<()
         })?;
         series.push((c, flight, coast));
     }
+    // The scale of the targets and of the in-band coasts: a missed orbit leaves the chart
+    // (its band is in the legend).
     let t_max = series
         .iter()
+        .filter(|(c, _, _)| c.in_band())
         .filter_map(|(_, _, coast)| coast.last().map(|p| p.0))
         .fold(0.0, f64::max);
-    let h_max = series
-        .iter()
-        .flat_map(|(_, f, k)| f.iter().chain(k))
-        .map(|p| p.1)
-        .fold(0.0, f64::max)
-        * 1.45;
+    let h_max = of.iter().map(|c| c.altitude_km).fold(0.0, f64::max) * 1.45;
     let area = SVGBackend::new(path, (1000, 620)).into_drawing_area();
     area.fill(&WHITE)?;
     let mut chart = ChartBuilder::on(&area)
@@ -273,23 +308,35 @@ fn altitude_chart(cases: &[FalconCase], vehicle: &str, path: &Path) -> Result<()
         .x_label_formatter(&|v| format!("{v:.0}"))
         .y_label_formatter(&|v| format!("{v:.0}"))
         .draw()?;
+    // A coast is drawn until it first leaves the chart (a missed orbit falls below the
+    // ground or climbs past the scale), not clamped along its edges; the launcher's
+    // flights end at separation, inside the scale of the targets.
+    let inside = |p: &&(f64, f64)| p.0 <= t_max && (0.0..=h_max).contains(&p.1);
     let n = series.len().max(1);
     for (k, (c, flight, coast)) in series.iter().enumerate() {
+        let coast: Curve = coast.iter().take_while(inside).copied().collect();
         let col = HSLColor(k as f64 / n as f64 * 0.85, 0.75, 0.42);
         chart
             .draw_series(LineSeries::new(flight.iter().copied(), col.stroke_width(2)))?
-            .label(format!(
-                "{:.0} km: {:.0} kg, band {:.1}-{:.1} km{}",
-                c.altitude_km,
-                c.result.payload_kg,
-                c.band.min_altitude_km,
-                c.band.max_altitude_km,
-                if c.is_solution() {
-                    ""
-                } else {
-                    " (not a solution)"
-                }
-            ))
+            .label(if c.inserted() && c.in_band() {
+                format!(
+                    "{:.0} km: {:.0} kg, band {:.1}-{:.1} km{}",
+                    c.altitude_km,
+                    c.result.payload_kg,
+                    c.band.min_altitude_km,
+                    c.band.max_altitude_km,
+                    if c.is_solution() {
+                        ""
+                    } else {
+                        " (not a solution)"
+                    }
+                )
+            } else {
+                format!(
+                    "{:.0} km: no insertion in the band (flown {:.0} to {:.0} km)",
+                    c.altitude_km, c.band.min_altitude_km, c.band.max_altitude_km
+                )
+            })
             .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], col.stroke_width(2)));
         chart.draw_series(DashedLineSeries::new(
             coast.iter().copied(),
