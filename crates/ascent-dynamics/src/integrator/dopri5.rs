@@ -119,43 +119,159 @@ fn combine<const N: usize, const K: usize>(
     }
 }
 
-/// One Dormand-Prince step of size `h` from `(t, y)` with `k1 = f(t, y)`: writes the stage
-/// derivatives `k2..k7` into `ks`, the fifth-order solution into `y_new` (`k7 = f(t + h,
-/// y_new)`, FSAL); `y_stage` is scratch. Six right-hand-side evaluations.
-#[allow(clippy::too_many_arguments)]
-pub(super) fn stages<S: OdeSystem<N> + ?Sized, const N: usize>(
-    system: &S,
-    t: f64,
-    y: &[f64; N],
-    k1: &[f64; N],
-    h: f64,
-    ks: &mut [&mut [f64; N]; 6],
-    y_stage: &mut [f64; N],
-    y_new: &mut [f64; N],
-) {
-    let [k2, k3, k4, k5, k6, k7] = ks;
-    combine(y_stage, y, h, [A21], [k1]);
-    system.rhs(t + C2 * h, y_stage, k2);
-    combine(y_stage, y, h, [A31, A32], [k1, k2]);
-    system.rhs(t + C3 * h, y_stage, k3);
-    combine(y_stage, y, h, [A41, A42, A43], [k1, k2, k3]);
-    system.rhs(t + C4 * h, y_stage, k4);
-    combine(y_stage, y, h, [A51, A52, A53, A54], [k1, k2, k3, k4]);
-    system.rhs(t + C5 * h, y_stage, k5);
-    combine(
-        y_stage,
-        y,
-        h,
-        [A61, A62, A63, A64, A65],
-        [k1, k2, k3, k4, k5],
-    );
-    system.rhs(t + h, y_stage, k6);
-    combine(y_new, y, h, [A71, A73, A74, A75, A76], [k1, k3, k4, k5, k6]);
-    system.rhs(t + h, y_new, k7);
+/// The working state of one Dormand-Prince integration, the same for the adaptive and the
+/// scheduled stepping: the current point `(t, y)` with its derivative `k1` (FSAL), the
+/// stage derivatives `k2..k7` and end state `y_new` of the trial step, the dense output
+/// and the event values at the step ends. Stack arrays only: nothing is allocated per step.
+pub(super) struct Work<const N: usize> {
+    /// Current time (s).
+    pub(super) t: f64,
+    /// Current state.
+    pub(super) y: [f64; N],
+    /// `f(t, y)`.
+    pub(super) k1: [f64; N],
+    /// `k2..k7` of the trial step (`k7 = f(t + h, y_new)`).
+    pub(super) k: [[f64; N]; 6],
+    /// Fifth-order end state of the trial step.
+    pub(super) y_new: [f64; N],
+    /// Scratch for the stage states, then the state at a located event.
+    pub(super) y_stage: [f64; N],
+    dense: [[f64; N]; 5],
+    g_prev: [f64; MAX_EVENTS],
+    g_new: [f64; MAX_EVENTS],
+}
+
+/// The earliest event crossing located inside an accepted step; the state there is
+/// [`Work::y_stage`].
+pub(super) struct LocatedEvent {
+    /// Index of the event in the caller's list.
+    pub(super) index: usize,
+    /// Crossing time (s).
+    pub(super) t: f64,
+}
+
+impl<const N: usize> Work<N> {
+    /// The start `(t0, y0)`: one right-hand-side evaluation for `k1` and the events' values.
+    pub(super) fn start<S: OdeSystem<N> + ?Sized>(
+        system: &S,
+        t0: f64,
+        y0: &[f64; N],
+        events: &[&dyn Event<N>],
+    ) -> Self {
+        let mut w = Self {
+            t: t0,
+            y: *y0,
+            k1: [0.0; N],
+            k: [[0.0; N]; 6],
+            y_new: [0.0; N],
+            y_stage: [0.0; N],
+            dense: [[0.0; N]; 5],
+            g_prev: [0.0; MAX_EVENTS],
+            g_new: [0.0; MAX_EVENTS],
+        };
+        system.rhs(t0, y0, &mut w.k1);
+        for (g, e) in w.g_prev.iter_mut().zip(events) {
+            *g = e.value(t0, y0);
+        }
+        w
+    }
+
+    /// One Dormand-Prince trial step of size `h` from `(t, y)`: the stage derivatives
+    /// `k2..k7` and the fifth-order solution `y_new` (`k7 = f(t + h, y_new)`, FSAL). Six
+    /// right-hand-side evaluations.
+    pub(super) fn trial<S: OdeSystem<N> + ?Sized>(&mut self, system: &S, h: f64) {
+        let (t, y, k1, ys) = (self.t, &self.y, &self.k1, &mut self.y_stage);
+        let [k2, k3, k4, k5, k6, k7] = &mut self.k;
+        combine(ys, y, h, [A21], [k1]);
+        system.rhs(t + C2 * h, ys, k2);
+        combine(ys, y, h, [A31, A32], [k1, k2]);
+        system.rhs(t + C3 * h, ys, k3);
+        combine(ys, y, h, [A41, A42, A43], [k1, k2, k3]);
+        system.rhs(t + C4 * h, ys, k4);
+        combine(ys, y, h, [A51, A52, A53, A54], [k1, k2, k3, k4]);
+        system.rhs(t + C5 * h, ys, k5);
+        combine(ys, y, h, [A61, A62, A63, A64, A65], [k1, k2, k3, k4, k5]);
+        system.rhs(t + h, ys, k6);
+        combine(
+            &mut self.y_new,
+            y,
+            h,
+            [A71, A73, A74, A75, A76],
+            [k1, k3, k4, k5, k6],
+        );
+        system.rhs(t + h, &self.y_new, k7);
+    }
+
+    /// Whether the trial step's end state and derivative are finite.
+    pub(super) fn trial_finite(&self) -> bool {
+        all_finite(&self.y_new) && all_finite(&self.k[5])
+    }
+
+    /// Accepts the trial step of size `h` ending at `t_new`: Shampine's dense output, the
+    /// earliest crossing of any of `events` located on it ([`locate`], to `tolerance_s`),
+    /// and `observer` called on the step (cut at the crossing). Returns the crossing
+    /// (state in [`Work::y_stage`]), or `None` after moving the current point to the step
+    /// end.
+    pub(super) fn accept<O: Observer<N> + ?Sized>(
+        &mut self,
+        h: f64,
+        t_new: f64,
+        events: &[&dyn Event<N>],
+        observer: &mut O,
+        tolerance_s: f64,
+    ) -> Option<LocatedEvent> {
+        let [_, k3, k4, k5, k6, k7] = &self.k;
+        dense_coefficients(
+            &mut self.dense,
+            &self.y,
+            &self.y_new,
+            h,
+            [&self.k1, k3, k4, k5, k6, k7],
+        );
+        let step = DenseStep {
+            t_start: self.t,
+            h,
+            t_end: t_new,
+            coeffs: &self.dense,
+        };
+        let mut first: Option<LocatedEvent> = None;
+        for (i, e) in events.iter().enumerate() {
+            self.g_new[i] = e.value(t_new, &self.y_new);
+            if e.direction().crosses(self.g_prev[i], self.g_new[i]) {
+                let te = locate(
+                    *e,
+                    &step,
+                    self.g_prev[i],
+                    self.g_new[i],
+                    tolerance_s,
+                    &mut self.y_stage,
+                );
+                if first.as_ref().is_none_or(|f| te < f.t) {
+                    first = Some(LocatedEvent { index: i, t: te });
+                }
+            }
+        }
+        if let Some(event) = first {
+            let cut = DenseStep {
+                t_end: event.t,
+                ..step
+            };
+            cut.interpolate(event.t, &mut self.y_stage);
+            observer.observe(&cut);
+            return Some(event);
+        }
+        observer.observe(&step);
+        let n = events.len();
+        self.g_prev[..n].copy_from_slice(&self.g_new[..n]);
+        self.k1 = self.k[5];
+        self.y = self.y_new;
+        self.t = t_new;
+        None
+    }
 }
 
 /// Shampine's dense-output coefficients of an accepted step; `k = [k1, k3, k4, k5, k6, k7]`.
-pub(super) fn dense_coefficients<const N: usize>(
+fn dense_coefficients<const N: usize>(
     dense: &mut [[f64; N]; 5],
     y: &[f64; N],
     y_new: &[f64; N],
@@ -294,10 +410,7 @@ impl Dopri5 {
         check_inputs(t0, y0, t_end, events.len())?;
         let opts = &self.options;
         let mut stats = Stats::default();
-        let mut t = t0;
-        let mut y = *y0;
-        let mut k1 = [0.0; N];
-        system.rhs(t, &y, &mut k1);
+        let mut w = Work::start(system, t0, y0, events);
         stats.rhs_evaluations += 1;
         let finish = |t: f64, y: [f64; N], stop: StopReason, stats: Stats, h: f64| Outcome {
             t,
@@ -306,33 +419,24 @@ impl Dopri5 {
             stats,
             next_step_s: h,
         };
-        if !all_finite(&k1) {
-            return Ok(finish(t, y, StopReason::NonFinite, stats, 0.0));
-        }
-        let mut g_prev = [0.0; MAX_EVENTS];
-        for (g, e) in g_prev.iter_mut().zip(events) {
-            *g = e.value(t, &y);
+        if !all_finite(&w.k1) {
+            return Ok(finish(w.t, w.y, StopReason::NonFinite, stats, 0.0));
         }
         let span = t_end - t0;
         let h_max = opts.max_step_s.min(span.max(f64::MIN_POSITIVE));
         let mut h = if opts.initial_step_s > 0.0 {
             opts.initial_step_s.min(h_max)
         } else {
-            self.initial_step(system, t, &y, &k1, h_max, &mut stats)
+            self.initial_step(system, w.t, &w.y, &w.k1, h_max, &mut stats)
         };
         if span == 0.0 {
-            return Ok(finish(t, y, StopReason::EndTime, stats, h));
+            return Ok(finish(w.t, w.y, StopReason::EndTime, stats, h));
         }
-        let (mut k2, mut k3, mut k4, mut k5, mut k6, mut k7) =
-            ([0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N]);
-        let mut y_stage = [0.0; N];
-        let mut y_new = [0.0; N];
-        let mut dense = [[0.0; N]; 5];
-        let mut g_new = [0.0; MAX_EVENTS];
         let mut fac_old: f64 = 1e-4;
         let mut last_rejected = false;
         let mut non_finite_retries = 0;
         loop {
+            let (t, y) = (w.t, w.y);
             if stats.accepted_steps + stats.rejected_steps >= opts.max_steps {
                 return Ok(finish(t, y, StopReason::MaxSteps, stats, h));
             }
@@ -344,17 +448,17 @@ impl Dopri5 {
             if last {
                 h = t_end - t;
             }
-            let mut ks = [&mut k2, &mut k3, &mut k4, &mut k5, &mut k6, &mut k7];
-            stages(system, t, &y, &k1, h, &mut ks, &mut y_stage, &mut y_new);
+            w.trial(system, h);
             stats.rhs_evaluations += 6;
             let mut err = 0.0;
+            let (k1, [_, k3, k4, k5, k6, k7]) = (&w.k1, &w.k);
             for i in 0..N {
                 let e = h
                     * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
-                err += (e / self.scale(y[i], y_new[i])).powi(2);
+                err += (e / self.scale(y[i], w.y_new[i])).powi(2);
             }
             let err = (err / N as f64).sqrt();
-            if !(err.is_finite() && all_finite(&y_new) && all_finite(&k7)) {
+            if !(err.is_finite() && w.trial_finite()) {
                 stats.rejected_steps += 1;
                 non_finite_retries += 1;
                 if non_finite_retries > MAX_NON_FINITE_RETRIES {
@@ -377,47 +481,15 @@ impl Dopri5 {
             let mut h_new = h / fac;
             fac_old = err.max(1e-4);
             stats.accepted_steps += 1;
-            dense_coefficients(&mut dense, &y, &y_new, h, [&k1, &k3, &k4, &k5, &k6, &k7]);
             let t_new = if last { t_end } else { t + h };
-            let step = DenseStep {
-                t_start: t,
-                h,
-                t_end: t_new,
-                coeffs: &dense,
-            };
-            // Earliest located event crossing within this step, if any.
-            let mut first: Option<(usize, f64)> = None;
-            for (i, e) in events.iter().enumerate() {
-                g_new[i] = e.value(t_new, &y_new);
-                if e.direction().crosses(g_prev[i], g_new[i]) {
-                    let te = locate(
-                        *e,
-                        &step,
-                        g_prev[i],
-                        g_new[i],
-                        opts.event_tolerance_s,
-                        &mut y_stage,
-                    );
-                    if first.is_none_or(|(_, tf)| te < tf) {
-                        first = Some((i, te));
-                    }
-                }
+            if let Some(e) = w.accept(h, t_new, events, observer, opts.event_tolerance_s) {
+                let stop = StopReason::Event { index: e.index };
+                return Ok(finish(e.t, w.y_stage, stop, stats, h));
             }
-            if let Some((index, te)) = first {
-                let cut = DenseStep { t_end: te, ..step };
-                cut.interpolate(te, &mut y_stage);
-                observer.observe(&cut);
-                return Ok(finish(te, y_stage, StopReason::Event { index }, stats, h));
-            }
-            observer.observe(&step);
-            g_prev[..events.len()].copy_from_slice(&g_new[..events.len()]);
-            k1 = k7;
-            y = y_new;
-            t = t_new;
             if last {
                 return Ok(finish(
-                    t,
-                    y,
+                    w.t,
+                    w.y,
                     StopReason::EndTime,
                     stats,
                     h_new.min(opts.max_step_s),
@@ -436,7 +508,7 @@ impl Dopri5 {
 /// Locates the crossing of `event` inside `step`, bracketed by `g0` at the step start and
 /// `g1` at its end, by the Illinois method on the dense output; returns the bracket end
 /// that lies past the crossing, so a restarted integration does not fire it again.
-pub(super) fn locate<const N: usize>(
+fn locate<const N: usize>(
     event: &dyn Event<N>,
     step: &DenseStep<'_, N>,
     g0: f64,

@@ -11,11 +11,8 @@
 //! ([`Dopri5Options`](super::Dopri5Options)); set it near the rounding level of `t` (e.g.
 //! 1e-12 s) for an event time that is smooth in the inputs.
 
-use super::dopri5::{all_finite, check_inputs, dense_coefficients, locate, stages};
-use super::{
-    DenseStep, Dopri5, Event, IntegratorError, MAX_EVENTS, Observer, OdeSystem, Outcome, Stats,
-    StopReason,
-};
+use super::dopri5::{Work, all_finite, check_inputs};
+use super::{Dopri5, Event, IntegratorError, Observer, OdeSystem, Outcome, Stats, StopReason};
 use crate::range;
 
 /// Grid points closer than this fraction of a step to the current time are skipped, so
@@ -97,9 +94,7 @@ impl Dopri5 {
         check_inputs(t0, y0, t_end, events.len())?;
         let opts = self.options();
         let mut stats = Stats::default();
-        let (mut t, mut y) = (t0, *y0);
-        let mut k1 = [0.0; N];
-        system.rhs(t, &y, &mut k1);
+        let mut w = Work::start(system, t0, y0, events);
         stats.rhs_evaluations += 1;
         let finish = |t: f64, y: [f64; N], stop: StopReason, stats: Stats| Outcome {
             t,
@@ -108,68 +103,26 @@ impl Dopri5 {
             stats,
             next_step_s: grid.step_s,
         };
-        if !all_finite(&k1) {
-            return Ok(finish(t, y, StopReason::NonFinite, stats));
+        if !all_finite(&w.k1) {
+            return Ok(finish(w.t, w.y, StopReason::NonFinite, stats));
         }
-        let mut g_prev = [0.0; MAX_EVENTS];
-        for (g, e) in g_prev.iter_mut().zip(events) {
-            *g = e.value(t, &y);
-        }
-        let (mut k2, mut k3, mut k4, mut k5, mut k6, mut k7) =
-            ([0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N]);
-        let mut y_stage = [0.0; N];
-        let mut y_new = [0.0; N];
-        let mut dense = [[0.0; N]; 5];
-        let mut g_new = [0.0; MAX_EVENTS];
-        while t < t_end {
+        while w.t < t_end {
             if stats.accepted_steps >= opts.max_steps {
-                return Ok(finish(t, y, StopReason::MaxSteps, stats));
+                return Ok(finish(w.t, w.y, StopReason::MaxSteps, stats));
             }
-            let t_new = grid.next_after(t).min(t_end);
-            let h = t_new - t;
-            let mut ks = [&mut k2, &mut k3, &mut k4, &mut k5, &mut k6, &mut k7];
-            stages(system, t, &y, &k1, h, &mut ks, &mut y_stage, &mut y_new);
+            let t_new = grid.next_after(w.t).min(t_end);
+            let h = t_new - w.t;
+            w.trial(system, h);
             stats.rhs_evaluations += 6;
-            if !(all_finite(&y_new) && all_finite(&k7)) {
-                return Ok(finish(t, y, StopReason::NonFinite, stats));
+            if !w.trial_finite() {
+                return Ok(finish(w.t, w.y, StopReason::NonFinite, stats));
             }
             stats.accepted_steps += 1;
-            dense_coefficients(&mut dense, &y, &y_new, h, [&k1, &k3, &k4, &k5, &k6, &k7]);
-            let step = DenseStep {
-                t_start: t,
-                h,
-                t_end: t_new,
-                coeffs: &dense,
-            };
-            let mut first: Option<(usize, f64)> = None;
-            for (i, e) in events.iter().enumerate() {
-                g_new[i] = e.value(t_new, &y_new);
-                if e.direction().crosses(g_prev[i], g_new[i]) {
-                    let te = locate(
-                        *e,
-                        &step,
-                        g_prev[i],
-                        g_new[i],
-                        opts.event_tolerance_s,
-                        &mut y_stage,
-                    );
-                    if first.is_none_or(|(_, tf)| te < tf) {
-                        first = Some((i, te));
-                    }
-                }
+            if let Some(e) = w.accept(h, t_new, events, observer, opts.event_tolerance_s) {
+                let stop = StopReason::Event { index: e.index };
+                return Ok(finish(e.t, w.y_stage, stop, stats));
             }
-            if let Some((index, te)) = first {
-                let cut = DenseStep { t_end: te, ..step };
-                cut.interpolate(te, &mut y_stage);
-                observer.observe(&cut);
-                return Ok(finish(te, y_stage, StopReason::Event { index }, stats));
-            }
-            observer.observe(&step);
-            g_prev[..events.len()].copy_from_slice(&g_new[..events.len()]);
-            k1 = k7;
-            y = y_new;
-            t = t_new;
         }
-        Ok(finish(t, y, StopReason::EndTime, stats))
+        Ok(finish(w.t, w.y, StopReason::EndTime, stats))
     }
 }
