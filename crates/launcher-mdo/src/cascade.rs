@@ -1,12 +1,18 @@
 //! The MDF cascade of thesis Fig. 2.1: design vector -> Propulsion -> Weights & Sizing
 //! (with the `(T/W)` fixed point) -> Aerodynamics -> Trajectory (3DOF) -> objective eq. 7.1.
 //!
+//! Each block is a trait of [`crate::blocks`] (the crate's model by default, a plug-in from
+//! the mission file or from code in its place), and [`Cascade::evaluate_design`] keeps
+//! every block's output in one [`Evaluation`] record, which reports read instead of flying
+//! the design again.
+//!
 //! [`Cascade`] implements [`mdo_core::Problem`], so any mdo-core solver drives it. An
 //! evaluation never panics: a design the propulsion, sizing or aerodynamics refuses scores
 //! [`FAILURE_OBJECTIVE`]; a flight that does not reach the end of the mission carries the
 //! main penalty 1e5 (section 7.4).
 
-use crate::aero_adapter::{AeroBuildError, NOSE_CAP_FRACTION, TableAero, stage_table};
+use crate::aero_adapter::{AeroBuildError, NOSE_CAP_FRACTION, TableAero};
+use crate::blocks::{Blocks, PropulsionBlock};
 use crate::design::{Design, DesignError, Layout, design_space};
 use crate::mission::{ConstraintLimits, Mission};
 use crate::objective::{OrbitIndex, StageGeometry, architecture_index};
@@ -16,7 +22,7 @@ use ascent_dynamics::{
     FlightSummary, InsertionErrors, PhasePlan, Stage, StageData, UpperComposite, Vehicle,
     VehicleError,
 };
-use axisym_aero::AeroModel;
+use axisym_aero::{AeroModel, AeroTable};
 use mdo_core::{ConstraintIndex, DesignSpace, EvaluationError, MAIN_PENALTY, Problem};
 use std::sync::Arc;
 
@@ -47,13 +53,18 @@ pub enum CascadeError {
     Mission(#[from] crate::mission::MissionError),
 }
 
-/// One evaluated design: the launcher, its flight and the objective terms.
+/// One evaluated design: every block's output (the launcher with its engine records, the
+/// aero tables, the trajectory vehicle, the flight) and the objective terms.
 #[derive(Debug, Clone)]
 pub struct Evaluation {
     /// The decoded design.
     pub design: Design,
-    /// The consistent launcher.
+    /// The consistent launcher (Propulsion and Weights & Sizing blocks).
     pub launcher: BuiltLauncher,
+    /// The aero table of each flying configuration, bottom first (Aerodynamics block).
+    pub aero: Vec<AeroTable>,
+    /// The trajectory vehicle assembled from the launcher and the tables.
+    pub vehicle: Vehicle,
     /// The flight, or why it could not start (thrust below weight, t_vertical >= burn, ...).
     pub flight: Result<FlightSummary, ascent_dynamics::MissionError>,
     /// Deviations from the target orbit at payload separation.
@@ -77,11 +88,13 @@ pub struct Cascade {
     ascent: ascent_dynamics::Mission,
     limits: ConstraintLimits,
     orbit: OrbitIndex,
+    blocks: Blocks,
 }
 
 impl Cascade {
     /// The cascade of `mission` (WGS-84 / US76 / J2 environment, default integrator settings,
-    /// the mission's fairing-separation heat flux).
+    /// the mission's fairing-separation heat flux), with the blocks its `[propulsion]` and
+    /// `[aerodynamics]` tables ask for ([`Blocks::of_mission`]).
     ///
     /// # Errors
     /// [`CascadeError`] for a mission the blocks cannot set up.
@@ -91,10 +104,11 @@ impl Cascade {
         let props: Vec<&str> = (0..layout.stages).map(|k| mission.propellant(k)).collect();
         let inputs = BuildInputs::try_new(
             &props,
-            &mission.launcher.tank_material,
+            mission.launcher.tank_material.id(),
             mission.payload.mass_kg,
             mission.payload.density_kg_m3,
         )?;
+        let blocks = Blocks::of_mission(mission)?;
         let site = mission.launch_site()?;
         let ascent = ascent_mission_with(
             &site,
@@ -112,11 +126,32 @@ impl Cascade {
             ascent,
             limits: mission.constraints.clone(),
             orbit: OrbitIndex::try_new().map_err(DesignError::from)?,
+            blocks,
         })
     }
 
+    /// The same cascade with other blocks (a plug-in in place of a default).
+    pub fn with_blocks(mut self, blocks: Blocks) -> Self {
+        self.blocks = blocks;
+        self
+    }
+
+    /// The blocks the cascade composes.
+    pub fn blocks(&self) -> &Blocks {
+        &self.blocks
+    }
+
+    /// The propulsion block: the plug-in, or the fitted surfaces of the inputs.
+    pub fn propulsion(&self) -> &dyn PropulsionBlock {
+        match &self.blocks.propulsion {
+            Some(p) => p.as_ref(),
+            None => &self.inputs.models,
+        }
+    }
+
     /// The same cascade with other propulsion and sizing inputs (engine cycle, loss factors,
-    /// margins, material, upper structure): for sensitivity studies of one assumption at a time.
+    /// margins, material, upper structure): for sensitivity studies of one assumption at a
+    /// time. The default propulsion and sizing blocks read them; a plug-in does not.
     pub fn with_inputs(mut self, inputs: BuildInputs) -> Self {
         self.inputs = inputs;
         self
@@ -143,8 +178,23 @@ impl Cascade {
     /// [`CascadeError`] when the vector or a block is invalid.
     pub fn size(&self, x: &[f64]) -> Result<(Design, BuiltLauncher), CascadeError> {
         let design = self.layout.decode(x)?;
-        let built = self.inputs.build(&design)?;
+        let propulsion = self.propulsion();
+        let built = match &self.blocks.sizing {
+            Some(sizing) => sizing.size(&design, propulsion)?,
+            None => self.inputs.build_with(&design, propulsion)?,
+        };
         Ok((design, built))
+    }
+
+    /// The Aerodynamics block: one table per flying configuration, bottom first.
+    ///
+    /// # Errors
+    /// [`CascadeError::Aero`] when a configuration or its table cannot be made.
+    pub fn aerodynamics(&self, built: &BuiltLauncher) -> Result<Vec<AeroTable>, CascadeError> {
+        let b = &built.breakdown;
+        (0..b.stages.len())
+            .map(|k| Ok(self.blocks.aero.stage_table(b, k)?))
+            .collect()
     }
 
     /// Aerodynamics (one table per flying configuration) and the trajectory vehicle.
@@ -152,10 +202,23 @@ impl Cascade {
     /// # Errors
     /// [`CascadeError`] when a geometry or the vehicle is invalid.
     pub fn vehicle(&self, built: &BuiltLauncher) -> Result<Vehicle, CascadeError> {
+        self.vehicle_of(built, &self.aerodynamics(built)?)
+    }
+
+    /// The trajectory vehicle of `built` flying the tables `aero` (one per stage): each
+    /// stage's engine record gives the thrust, flow and exit area.
+    ///
+    /// # Errors
+    /// [`CascadeError`] when the vehicle is invalid or a table is missing.
+    pub fn vehicle_of(
+        &self,
+        built: &BuiltLauncher,
+        aero: &[AeroTable],
+    ) -> Result<Vehicle, CascadeError> {
         let b = &built.breakdown;
         let stages = (0..b.stages.len())
             .map(|k| {
-                let table = stage_table(b, k)?;
+                let table = aero.get(k).cloned().ok_or(AeroBuildError::Empty)?;
                 let s = &b.stages[k];
                 let (e, n) = (built.engine(k), built.engine_count(k));
                 let data = StageData {
@@ -219,7 +282,9 @@ impl Cascade {
         design: &Design,
         history: Option<&mut ascent_dynamics::History>,
     ) -> Result<FlightSummary, ascent_dynamics::MissionError> {
-        design.trajectory().fly(vehicle, &self.ascent, history)
+        self.blocks
+            .trajectory
+            .fly(vehicle, design, &self.ascent, history)
     }
 
     /// The whole cascade for the physical vector `x`.
@@ -228,9 +293,23 @@ impl Cascade {
     /// [`CascadeError`] when the launcher cannot be built; a flight that fails is not an
     /// error but carries the main penalty.
     pub fn evaluate_design(&self, x: &[f64]) -> Result<Evaluation, CascadeError> {
+        self.evaluate_recorded(x, None)
+    }
+
+    /// [`Cascade::evaluate_design`], recording the flight's time history into `history`
+    /// when given (one flight for the record and the report's figures).
+    ///
+    /// # Errors
+    /// [`CascadeError`] when the launcher cannot be built.
+    pub fn evaluate_recorded(
+        &self,
+        x: &[f64],
+        history: Option<&mut ascent_dynamics::History>,
+    ) -> Result<Evaluation, CascadeError> {
         let (design, launcher) = self.size(x)?;
-        let vehicle = self.vehicle(&launcher)?;
-        let flight = self.fly(&vehicle, &design);
+        let aero = self.aerodynamics(&launcher)?;
+        let vehicle = self.vehicle_of(&launcher, &aero)?;
+        let flight = self.fly_recorded(&vehicle, &design, history);
         let b = &launcher.breakdown;
         let (constraints, insertion) = flight_constraints(
             architecture_index(&StageGeometry::of(&launcher), &self.limits),
@@ -245,6 +324,8 @@ impl Cascade {
         Ok(Evaluation {
             design,
             launcher,
+            aero,
+            vehicle,
             flight,
             insertion,
             lift_off_mass_kg,

@@ -7,7 +7,9 @@
 //! command-line tool, whose subcommands expose each discipline on its own.
 
 pub mod aero_adapter;
+pub mod blocks;
 pub mod cascade;
+pub mod choices;
 pub mod design;
 pub mod feasibility;
 pub mod figures;

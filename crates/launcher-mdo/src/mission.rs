@@ -5,6 +5,7 @@
 //! `docs/mission-file.md`. Unknown keys are rejected, and [`Mission::validate`] names
 //! the key of every out-of-range value.
 
+pub use crate::choices::{PropellantChoice, TankMaterialChoice};
 use crate::site::LaunchSite;
 use serde::{Deserialize, Serialize};
 
@@ -63,6 +64,12 @@ pub struct Mission {
     /// Insertion guidance and integration of the flights (docs/mission-file.md `[flight]`).
     #[serde(default)]
     pub flight: FlightSettings,
+    /// Engine decks in place of the fitted propulsion surfaces ([`crate::blocks`]).
+    #[serde(default)]
+    pub propulsion: crate::blocks::PropulsionPlugins,
+    /// Aero tables in place of the analytic aerodynamics ([`crate::blocks`]).
+    #[serde(default)]
+    pub aerodynamics: crate::blocks::AeroPlugins,
 }
 
 /// The `[flight]` table: how the last stage is guided into orbit and how the flight is
@@ -203,20 +210,28 @@ pub struct LauncherSpec {
     pub stages: usize,
     /// Propellant pair of each stage, bottom first (`lox-rp1`, `lox-ch4`, `lox-lh2`,
     /// `lox-ethanol`); one entry applies to every stage.
-    pub propellants: Vec<String>,
+    pub propellants: Vec<PropellantChoice>,
     /// `constant-diameter` (one diameter variable drives every stage) or `free`.
     #[serde(default)]
     pub architecture: Architecture,
-    /// Tank material name of the sizing crate's material table.
+    /// Tank material of the sizing crate's material table (default `al-2219`).
     #[serde(default = "default_tank_material")]
-    pub tank_material: String,
+    pub tank_material: TankMaterialChoice,
     /// Fairing separation: free-molecular heat flux below this value, W/m^2 (thesis: 1135).
     #[serde(default = "default_fairing_heat_flux")]
     pub fairing_separation_heat_flux_w_m2: f64,
 }
 
-fn default_tank_material() -> String {
-    "al-2219".to_string()
+fn default_tank_material() -> TankMaterialChoice {
+    TankMaterialChoice::Al2219
+}
+
+impl LauncherSpec {
+    /// The propellant ids, comma-separated, as the file gives them.
+    pub fn propellant_list(&self) -> String {
+        let ids: Vec<&str> = self.propellants.iter().map(|p| p.id()).collect();
+        ids.join(", ")
+    }
 }
 
 fn default_fairing_heat_flux() -> f64 {
@@ -373,7 +388,7 @@ impl Default for OptimizerSettings {
 pub const OPTIMIZER_METHODS: [&str; 4] = ["hybrid", "genetic", "gradient", "cmaes"];
 
 /// The propellant pairs a mission may name.
-pub const PROPELLANTS: [&str; 4] = ["lox-rp1", "lox-ch4", "lox-lh2", "lox-ethanol"];
+pub const PROPELLANTS: &[&str] = PropellantChoice::IDS;
 
 impl Mission {
     /// Parses and validates a mission from TOML text.
@@ -391,9 +406,13 @@ impl Mission {
     }
 
     /// Propellant pair id of stage k (0-based).
-    pub fn propellant(&self, stage: usize) -> &str {
+    pub fn propellant(&self, stage: usize) -> &'static str {
         let p = &self.launcher.propellants;
-        if p.len() == 1 { &p[0] } else { &p[stage] }
+        if p.len() == 1 {
+            p[0].id()
+        } else {
+            p[stage].id()
+        }
     }
 
     /// Checks every value against its range, naming the key of the first bad one.
@@ -432,12 +451,6 @@ impl Mission {
                 format!("give 1 or {n} entries, got {}", props.len()),
             ));
         }
-        if let Some(bad) = props.iter().find(|p| !PROPELLANTS.contains(&p.as_str())) {
-            return Err(invalid(
-                "launcher.propellants",
-                format!("unknown pair '{bad}' (known: {})", PROPELLANTS.join(", ")),
-            ));
-        }
         check_positive(
             "launcher.fairing_separation_heat_flux_w_m2",
             self.launcher.fairing_separation_heat_flux_w_m2,
@@ -463,6 +476,8 @@ impl Mission {
             1.0,
         )?;
         self.validate_bounds()?;
+        self.propulsion.validate(n)?;
+        self.aerodynamics.validate(n)?;
         let o = &self.optimizer;
         if !OPTIMIZER_METHODS.contains(&o.method.as_str()) {
             return Err(invalid(

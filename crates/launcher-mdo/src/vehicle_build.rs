@@ -16,6 +16,7 @@
 //! the chamber and the bell around its throat and exit, and the trajectory, the
 //! aerodynamics and the nozzle-exit constraint read the same record's exit area.
 
+use crate::blocks::PropulsionBlock;
 use crate::design::Design;
 use launcher_interface::{EngineDesign, G0_M_S2, SEA_LEVEL_PRESSURE_PA};
 use launcher_sizing::{
@@ -23,8 +24,7 @@ use launcher_sizing::{
     StageSpec, SubsystemSettings, TankSettings, UpperStructureSpec, size_launcher,
 };
 use liquid_propulsion::{
-    EngineCycle, EngineInputs, EnginePerformance, Propellant, PropulsionError, PropulsionModel,
-    Sizing, SurfaceModel,
+    EngineCycle, EngineInputs, EnginePerformance, Propellant, PropulsionError, Sizing, SurfaceModel,
 };
 /// Relative change of every stage's thrust below which the coupling has converged.
 pub const TW_TOLERANCE: f64 = 1e-6;
@@ -154,26 +154,44 @@ impl BuildInputs {
         })
     }
 
-    /// Propulsion, then sizing with the `(T/W)` fixed point, for `design`.
+    /// Propulsion (the fitted surfaces of [`BuildInputs::models`]), then sizing with the
+    /// `(T/W)` fixed point, for `design`.
     ///
     /// # Errors
     /// [`BuildError`] when a block refuses its inputs or the coupling does not converge.
     pub fn build(&self, design: &Design) -> Result<BuiltLauncher, BuildError> {
+        self.build_with(design, &self.models)
+    }
+
+    /// [`BuildInputs::build`] with the engines of `propulsion` in place of the fitted
+    /// surfaces.
+    ///
+    /// # Errors
+    /// [`BuildError`] when a block refuses its inputs or the coupling does not converge.
+    pub fn build_with(
+        &self,
+        design: &Design,
+        propulsion: &dyn PropulsionBlock,
+    ) -> Result<BuiltLauncher, BuildError> {
         let n = design.stages.len();
         let performance = design
             .stages
             .iter()
-            .zip(&self.models)
             .enumerate()
-            .map(|(k, (s, m))| {
-                m.performance(
-                    &EngineInputs::with_exit_pressure(s.chamber_pressure_pa, s.exit_pressure_pa)
+            .map(|(k, s)| {
+                propulsion
+                    .performance(
+                        k,
+                        &EngineInputs::with_exit_pressure(
+                            s.chamber_pressure_pa,
+                            s.exit_pressure_pa,
+                        )
                         .with_cycle(self.cycle),
-                )
-                .map_err(|source| BuildError::Propulsion {
-                    stage: k + 1,
-                    source,
-                })
+                    )
+                    .map_err(|source| BuildError::Propulsion {
+                        stage: k + 1,
+                        source,
+                    })
             })
             .collect::<Result<Vec<_>, _>>()?;
         // T_vac per unit of the thrust the ratio refers to: stage 1 at sea level,
@@ -208,7 +226,7 @@ impl BuildInputs {
                 design.stages[k].thrust_to_weight * G0_M_S2 * m * vac_per_ref[k]
             })
             .collect();
-        let mut spec = self.spec(design, &performance, &thrust)?;
+        let mut spec = self.spec(design, &performance, propulsion, &thrust)?;
         let mut residual = f64::INFINITY;
         for pass in 1..=MAX_TW_ITERATIONS {
             let breakdown = size_launcher(&spec)?;
@@ -233,7 +251,7 @@ impl BuildInputs {
                     residual,
                 });
             }
-            spec = self.spec(design, &performance, &thrust)?;
+            spec = self.spec(design, &performance, propulsion, &thrust)?;
         }
         Err(BuildError::NotConverged {
             iterations: MAX_TW_ITERATIONS,
@@ -247,6 +265,7 @@ impl BuildInputs {
         &self,
         design: &Design,
         performance: &[EnginePerformance],
+        propulsion: &dyn PropulsionBlock,
         thrust_vac_n: &[f64],
     ) -> Result<LauncherSpec, BuildError> {
         let n_stages = design.stages.len();
@@ -254,17 +273,21 @@ impl BuildInputs {
             .stages
             .iter()
             .zip(performance)
-            .zip(&self.models)
             .zip(thrust_vac_n)
             .enumerate()
-            .map(|(k, (((s, p), m), &t))| {
+            .map(|(k, ((s, p), &t))| {
                 let design =
                     p.size(Sizing::ThrustVac(t))
                         .map_err(|source| BuildError::Propulsion {
                             stage: k + 1,
                             source,
                         })?;
-                let pair = m.pair();
+                let pair = propulsion
+                    .pair(k)
+                    .map_err(|source| BuildError::Propulsion {
+                        stage: k + 1,
+                        source,
+                    })?;
                 Ok(StageSpec {
                     name: format!("stage {}", k + 1),
                     oxidizer: propellant_data(&pair.oxidizer),

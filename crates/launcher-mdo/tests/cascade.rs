@@ -229,3 +229,116 @@ fn one_exit_area_is_seen_by_the_trajectory_the_aerodynamics_and_the_nozzle_const
         assert_eq!(chamber.throat_area_m2, record.throat_area_m2);
     }
 }
+
+/// Writes `text` to `name` in a fresh folder of this test process, returning the path.
+fn scratch_file(name: &str, text: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("launcher-mdo-plugins-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn an_engine_deck_and_an_aero_table_plug_into_an_optimisation_through_the_mission_file() {
+    use launcher_mdo::aero_adapter::{ALPHA_GRID_DEG, MACH_GRID};
+    use launcher_mdo::{RunOptions, optimize};
+    use mdo_core::NoObserver;
+    // The plug-ins are written from the default blocks' own outputs at the Table 8.3 start
+    // x: the deck of stage 1's engine (eq. 4.1 at four ambient pressures) and the analytic
+    // tables of both flying configurations. Plugged in through the mission file, they must
+    // give x's launcher and flight back; elsewhere the deck stage keeps its engine.
+    // Both fly the scheduled integration, smooth in its inputs: the deck's least-squares exit
+    // area differs from the record's by 1 ulp, which the adaptive step control turns into
+    // another step sequence (133 steps against 135) and a 2.7e-6 change of the objective.
+    let head = NOMINAL_TEXT.split("[optimizer]").next().unwrap();
+    let head = format!("{head}[flight]\nintegration = \"scheduled\"\n\n");
+    let default_mission = format!(
+        "{head}{}",
+        &NOMINAL_TEXT[NOMINAL_TEXT.find("[optimizer]").unwrap()..]
+    );
+    let default = Cascade::try_new(&Mission::from_toml_str(&default_mission).unwrap()).unwrap();
+    let x = table_8_3_like();
+    let e = default.evaluate_design(&x).unwrap();
+    let engine = *e.launcher.engine(0);
+    let mut deck = String::from("ambient_pressure_pa,thrust_n,isp_s\n");
+    for pa in [0.0, 25_000.0, 50_000.0, 101_325.0] {
+        deck += &format!("{pa},{},{}\n", engine.thrust_n(pa), engine.isp_s(pa));
+    }
+    let deck_path = scratch_file("stage1_deck.csv", &deck);
+    let tables: Vec<String> = e
+        .aero
+        .iter()
+        .enumerate()
+        .map(|(k, t)| {
+            let mut csv = String::from("mach,alpha_deg,ca,cn,xcp_m\n");
+            for &m in &MACH_GRID {
+                for (j, &a) in ALPHA_GRID_DEG.iter().enumerate() {
+                    let c = t.lookup(m, t.alpha_grid_rad()[j]);
+                    csv += &format!("{m},{a},{},{},{}\n", c.ca, c.cn, c.xcp_m);
+                }
+            }
+            let path = scratch_file(&format!("stage{}_aero.csv", k + 1), &csv);
+            format!("{:?}", path.display().to_string())
+        })
+        .collect();
+    let text = format!(
+        "{head}[optimizer]\nmethod = \"genetic\"\npopulation = 8\nmax_generations = 3\n\
+         stall_generations = 3\nseed = 7\n\n\
+         [[propulsion.engine_deck]]\nstage = 1\ncsv = {:?}\nmixture_ratio = {}\n\
+         chamber_pressure_bar = {}\narea_ratio = {}\n\n\
+         [aerodynamics]\ntable_csv = [{}]\n",
+        deck_path.display().to_string(),
+        engine.mixture_ratio,
+        engine.chamber_pressure_pa * 1e-5,
+        engine.area_ratio,
+        tables.join(", ")
+    );
+    let mission = Mission::from_toml_str(&text).unwrap();
+    let plugged = Cascade::try_new(&mission).unwrap();
+    let p = plugged.evaluate_design(&x).unwrap();
+    let rel = |a: f64, b: f64| ((a - b) / b).abs();
+    assert!(rel(p.lift_off_mass_kg, e.lift_off_mass_kg) < 1e-9);
+    for (got, want) in [
+        (p.launcher.engine(0).isp_vac_s, engine.isp_vac_s),
+        (p.launcher.engine(0).exit_area_m2, engine.exit_area_m2),
+        (p.launcher.engine(0).throat_area_m2, engine.throat_area_m2),
+        (
+            p.vehicle.stages()[0].data().nozzle_exit_area_m2,
+            engine.exit_area_m2,
+        ),
+    ] {
+        assert!(rel(got, want) < 1e-9, "{got} vs {want}");
+    }
+    assert!(
+        rel(p.objective, e.objective) < 1e-9,
+        "{} vs {}",
+        p.objective,
+        e.objective
+    );
+    // Another chamber pressure changes the fitted engine, not the deck's.
+    let mut y = x.clone();
+    y[2] *= 0.8;
+    let isp = |c: &Cascade| c.size(&y).unwrap().1.engine(0).isp_vac_s;
+    assert_eq!(isp(&plugged), p.launcher.engine(0).isp_vac_s);
+    assert!(rel(isp(&default), engine.isp_vac_s) > 1e-4);
+    // A short optimisation runs on the plug-ins, and its best point re-evaluates to the
+    // reported objective with the deck's engine and the tables' grid.
+    let r = optimize(
+        &plugged,
+        &mission.optimizer,
+        &RunOptions::default(),
+        &mut NoObserver,
+    )
+    .unwrap();
+    let best = plugged.evaluate_design(&r.best_point).unwrap();
+    assert_eq!(best.objective, r.best_objective);
+    assert!(best.objective < FAILURE_OBJECTIVE);
+    assert_eq!(
+        best.launcher.engine(0).isp_vac_s,
+        p.launcher.engine(0).isp_vac_s
+    );
+    assert_eq!(best.aero[0].mach_grid(), &MACH_GRID);
+}
+
+const NOMINAL_TEXT: &str = include_str!("../../../examples/missions/nominal.toml");

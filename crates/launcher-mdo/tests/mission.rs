@@ -31,7 +31,12 @@ fn bad_values_name_their_key() {
     let bad_alt = NOMINAL.replace("altitude_km = 400.0", "altitude_km = -5.0");
     assert_eq!(key_of(&bad_alt), "orbit.altitude_km");
     let bad_prop = NOMINAL.replace("[\"lox-ch4\"]", "[\"lox-n2o4\"]");
-    assert_eq!(key_of(&bad_prop), "launcher.propellants");
+    // A closed choice is refused when the file is read, naming the key and the allowed ids.
+    let refused = key_of(&bad_prop);
+    assert!(
+        refused.contains("launcher.propellants") && refused.contains("lox-ethanol"),
+        "{refused}"
+    );
     let bad_inc = NOMINAL.replace("inclination_deg = 90.0", "inclination_deg = 51.6");
     assert_eq!(key_of(&bad_inc), "orbit.inclination_deg");
     let bad_bounds = NOMINAL.replace(

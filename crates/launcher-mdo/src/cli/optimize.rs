@@ -52,7 +52,10 @@ pub struct Args {
 pub fn read_mission(path: &Path) -> Result<Mission, CliError> {
     let name = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|e| CliError::new(&name, e))?;
-    Mission::from_toml_str(&text).map_err(|e| CliError::new(&name, e))
+    let mut mission = Mission::from_toml_str(&text).map_err(|e| CliError::new(&name, e))?;
+    // Plug-in files are named relative to the mission file.
+    launcher_mdo::blocks::resolve_paths(&mut mission, path.parent().unwrap_or(Path::new(".")));
+    Ok(mission)
 }
 
 /// The previous history of a resumed run (empty when there is none).

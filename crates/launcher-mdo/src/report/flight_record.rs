@@ -87,18 +87,20 @@ pub struct FlownDesign {
 }
 
 impl FlownDesign {
-    /// Evaluates `x` through `cascade` and re-flies it recording a history every
+    /// Evaluates `x` through `cascade`, its one flight recording a history every
     /// [`SAMPLE_INTERVAL_S`].
     ///
     /// # Errors
     /// [`CascadeError`] when the launcher cannot be built.
     pub fn fly(cascade: &Cascade, x: &[f64]) -> Result<Self, CascadeError> {
-        let evaluation = cascade.evaluate_design(x)?;
-        let vehicle = cascade.vehicle(&evaluation.launcher)?;
         let mut history = recorder();
-        let flown = cascade.fly_recorded(&vehicle, &evaluation.design, Some(&mut history));
+        let evaluation = cascade.evaluate_recorded(x, Some(&mut history))?;
         let trajectory = trajectory_points(cascade.ascent().env(), &history);
-        let phases = flown.as_ref().map(phase_spans).unwrap_or_default();
+        let phases = evaluation
+            .flight
+            .as_ref()
+            .map(phase_spans)
+            .unwrap_or_default();
         Ok(Self {
             evaluation,
             trajectory,

@@ -63,7 +63,7 @@ fn specifications(r: &Report, mission: &Mission) -> Vec<(String, String)> {
             r.upper_structure.mass_kg,
         ),
         num("Upper structure length (m)", r.upper_structure.length_m),
-        ("Propellant".into(), mission.launcher.propellants.join(", ")),
+        ("Propellant".into(), mission.launcher.propellant_list()),
     ];
     for (k, st) in r.stages.iter().enumerate() {
         let n = k + 1;
@@ -105,7 +105,7 @@ pub fn render(report: &Report, mission: &Mission, figures: &[FigureLink]) -> Str
         o.altitude_km,
         o.inclination_deg,
         mission.launcher.stages,
-        mission.launcher.propellants.join(", "),
+        mission.launcher.propellant_list(),
         r.flight.flight_status
     );
     verdict_line(&mut s, &r.verdict);

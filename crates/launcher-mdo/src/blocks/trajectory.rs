@@ -1,0 +1,41 @@
+//! The Trajectory block of Fig. 2.1: the flight of the vehicle the cascade assembled.
+//!
+//! Implementation: [`DatoTrajectory`], the 3DOF flight of the DATO phase plan of Fig. 6.1
+//! from the design's trajectory variables ([`crate::trajectory::TrajectoryDesign::fly`]).
+
+use crate::design::Design;
+use ascent_dynamics::{FlightSummary, History, MissionError, Vehicle};
+use std::fmt::Debug;
+
+/// What the cascade asks of the trajectory: the flight of `vehicle` under `design`'s
+/// trajectory variables in `ascent`'s environment and target.
+pub trait TrajectoryBlock: Debug + Send + Sync {
+    /// Flies the design, recording a time history into `history` when given.
+    ///
+    /// # Errors
+    /// [`MissionError`] when the flight cannot start (thrust below weight, a phase plan that
+    /// does not fit the burns, ...).
+    fn fly(
+        &self,
+        vehicle: &Vehicle,
+        design: &Design,
+        ascent: &ascent_dynamics::Mission,
+        history: Option<&mut History>,
+    ) -> Result<FlightSummary, MissionError>;
+}
+
+/// The default block: the 3DOF DATO flight of thesis chapter 6.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct DatoTrajectory;
+
+impl TrajectoryBlock for DatoTrajectory {
+    fn fly(
+        &self,
+        vehicle: &Vehicle,
+        design: &Design,
+        ascent: &ascent_dynamics::Mission,
+        history: Option<&mut History>,
+    ) -> Result<FlightSummary, MissionError> {
+        design.trajectory().fly(vehicle, ascent, history)
+    }
+}
