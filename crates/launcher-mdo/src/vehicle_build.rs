@@ -25,6 +25,7 @@
 //! pressurant grow with the chamber pressure), an electric-pump stage carries the battery
 //! of the record's pump power (sizing's battery relation).
 
+use crate::blocks::PropulsionBlock;
 use crate::design::Design;
 use launcher_interface::{EngineDesign, G0_M_S2, SEA_LEVEL_PRESSURE_PA};
 use launcher_sizing::{
@@ -33,8 +34,7 @@ use launcher_sizing::{
 };
 use liquid_propulsion::mass::{MassSettings, engine_mass};
 use liquid_propulsion::{
-    Cycle, EngineInputs, EnginePerformance, Propellant, PropulsionError, PropulsionModel, Sizing,
-    SurfaceModel,
+    Cycle, EngineInputs, EnginePerformance, Propellant, PropulsionError, Sizing, SurfaceModel,
 };
 /// Relative change of every stage's thrust below which the coupling has converged.
 pub const TW_TOLERANCE: f64 = 1e-6;
@@ -193,26 +193,44 @@ impl BuildInputs {
             .unwrap_or(DEFAULT_CYCLE)
     }
 
-    /// Propulsion, then sizing with the `(T/W)` fixed point, for `design`.
+    /// Propulsion (the fitted surfaces of [`BuildInputs::models`]), then sizing with the
+    /// `(T/W)` fixed point, for `design`.
     ///
     /// # Errors
     /// [`BuildError`] when a block refuses its inputs or the coupling does not converge.
     pub fn build(&self, design: &Design) -> Result<BuiltLauncher, BuildError> {
+        self.build_with(design, &self.models)
+    }
+
+    /// [`BuildInputs::build`] with the engines of `propulsion` in place of the fitted
+    /// surfaces.
+    ///
+    /// # Errors
+    /// [`BuildError`] when a block refuses its inputs or the coupling does not converge.
+    pub fn build_with(
+        &self,
+        design: &Design,
+        propulsion: &dyn PropulsionBlock,
+    ) -> Result<BuiltLauncher, BuildError> {
         let n = design.stages.len();
         let performance = design
             .stages
             .iter()
-            .zip(&self.models)
             .enumerate()
-            .map(|(k, (s, m))| {
-                m.performance(
-                    &EngineInputs::with_exit_pressure(s.chamber_pressure_pa, s.exit_pressure_pa)
+            .map(|(k, s)| {
+                propulsion
+                    .performance(
+                        k,
+                        &EngineInputs::with_exit_pressure(
+                            s.chamber_pressure_pa,
+                            s.exit_pressure_pa,
+                        )
                         .with_cycle(self.cycle(k)),
-                )
-                .map_err(|source| BuildError::Propulsion {
-                    stage: k + 1,
-                    source,
-                })
+                    )
+                    .map_err(|source| BuildError::Propulsion {
+                        stage: k + 1,
+                        source,
+                    })
             })
             .collect::<Result<Vec<_>, _>>()?;
         // T_vac per unit of the thrust the ratio refers to: stage 1 at sea level,
@@ -247,7 +265,7 @@ impl BuildInputs {
                 design.stages[k].thrust_to_weight * G0_M_S2 * m * vac_per_ref[k]
             })
             .collect();
-        let mut spec = self.spec(design, &performance, &thrust)?;
+        let mut spec = self.spec(design, &performance, propulsion, &thrust)?;
         let mut residual = f64::INFINITY;
         for pass in 1..=MAX_TW_ITERATIONS {
             let breakdown = size_launcher(&spec)?;
@@ -272,7 +290,7 @@ impl BuildInputs {
                     residual,
                 });
             }
-            spec = self.spec(design, &performance, &thrust)?;
+            spec = self.spec(design, &performance, propulsion, &thrust)?;
         }
         Err(BuildError::NotConverged {
             iterations: MAX_TW_ITERATIONS,
@@ -286,6 +304,7 @@ impl BuildInputs {
         &self,
         design: &Design,
         performance: &[EnginePerformance],
+        propulsion: &dyn PropulsionBlock,
         thrust_vac_n: &[f64],
     ) -> Result<LauncherSpec, BuildError> {
         let n_stages = design.stages.len();
@@ -293,17 +312,21 @@ impl BuildInputs {
             .stages
             .iter()
             .zip(performance)
-            .zip(&self.models)
             .zip(thrust_vac_n)
             .enumerate()
-            .map(|(k, (((s, p), m), &t))| {
+            .map(|(k, ((s, p), &t))| {
                 let design =
                     p.size(Sizing::ThrustVac(t))
                         .map_err(|source| BuildError::Propulsion {
                             stage: k + 1,
                             source,
                         })?;
-                let pair = m.pair();
+                let pair = propulsion
+                    .pair(k)
+                    .map_err(|source| BuildError::Propulsion {
+                        stage: k + 1,
+                        source,
+                    })?;
                 let stage_err = |source| BuildError::Propulsion {
                     stage: k + 1,
                     source,
