@@ -201,7 +201,7 @@ fn run(
         o.max_evaluations = Some(e.parse()?);
     }
     if let Some(m) = kv.get("method") {
-        o.method = m.clone();
+        o.method = m.parse()?;
     }
     let t0 = Instant::now();
     let mut last = 0.0;

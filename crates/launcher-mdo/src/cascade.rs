@@ -132,6 +132,11 @@ impl Cascade {
         &self.space
     }
 
+    /// The constraint limits of section 7.4 every evaluation is judged against.
+    pub fn limits(&self) -> &ConstraintLimits {
+        &self.limits
+    }
+
     /// The design layout.
     pub fn layout(&self) -> Layout {
         self.layout

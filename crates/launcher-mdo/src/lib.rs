@@ -8,6 +8,7 @@
 
 pub mod aero_adapter;
 pub mod cascade;
+pub mod constrained;
 pub mod design;
 pub mod feasibility;
 pub mod figures;

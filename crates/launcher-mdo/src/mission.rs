@@ -314,13 +314,101 @@ impl Default for Bounds {
     }
 }
 
+/// `optimizer.method`: the solver of section 7.1.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(try_from = "String", into = "String")]
+pub enum OptimizerMethod {
+    /// The genetic algorithm, then a gradient method from its best point (the thesis's
+    /// choice): projected BFGS on eq. 7.1, SQP on the constrained formulation.
+    #[default]
+    Hybrid,
+    /// The genetic algorithm alone.
+    Genetic,
+    /// The gradient method alone (projected BFGS; SQP on the constrained formulation).
+    Gradient,
+    /// IPOP-CMA-ES (then SQP on the constrained formulation).
+    Cmaes,
+}
+
+/// `optimizer.formulation`: what the optimizer minimizes.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(try_from = "String", into = "String")]
+pub enum Formulation {
+    /// Eq. 7.1: `(M_start + I_orbit) I_constraints`, the section 7.4 constraints multiplied
+    /// into the objective (the thesis).
+    #[default]
+    Thesis,
+    /// Lift-off mass subject to the closed-loop cutoff and the section 7.4 limits as
+    /// inequality constraints ([`crate::constrained`]).
+    Constrained,
+}
+
+/// A closed choice of a mission key spelled as its kebab-case names.
+macro_rules! keyword_enum {
+    ($ty:ty, $key:literal, $($variant:ident => $name:literal),+ $(,)?) => {
+        impl $ty {
+            /// Every spelling the mission file accepts, in declaration order.
+            pub const NAMES: &'static [&'static str] = &[$($name),+];
+
+            /// The mission-file spelling.
+            pub fn name(self) -> &'static str {
+                match self {
+                    $(Self::$variant => $name),+
+                }
+            }
+        }
+
+        impl std::fmt::Display for $ty {
+            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str(self.name())
+            }
+        }
+
+        impl std::str::FromStr for $ty {
+            type Err = MissionError;
+
+            fn from_str(s: &str) -> Result<Self, MissionError> {
+                match s {
+                    $($name => Ok(Self::$variant),)+
+                    _ => Err(invalid(
+                        $key,
+                        format!("unknown value '{s}' (known: {})", Self::NAMES.join(", ")),
+                    )),
+                }
+            }
+        }
+
+        impl TryFrom<String> for $ty {
+            type Error = MissionError;
+
+            fn try_from(s: String) -> Result<Self, MissionError> {
+                s.parse()
+            }
+        }
+
+        impl From<$ty> for String {
+            fn from(v: $ty) -> String {
+                v.name().to_string()
+            }
+        }
+    };
+}
+
+keyword_enum!(OptimizerMethod, "optimizer.method",
+    Hybrid => "hybrid", Genetic => "genetic", Gradient => "gradient", Cmaes => "cmaes");
+keyword_enum!(Formulation, "optimizer.formulation",
+    Thesis => "thesis", Constrained => "constrained");
+
 /// The optimizer of section 7.1 and its settings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct OptimizerSettings {
     /// `hybrid` (genetic then gradient, the thesis's choice), `genetic`, `gradient` or
     /// `cmaes` (IPOP-CMA-ES).
-    pub method: String,
+    pub method: OptimizerMethod,
+    /// `thesis` (eq. 7.1, default) or `constrained` (lift-off mass subject to the cutoff
+    /// and the section 7.4 limits, needs `flight.insertion_guidance = "closed-loop"`).
+    pub formulation: Formulation,
     /// Population size (thesis: 100); for `cmaes` the population of its first run.
     pub population: usize,
     /// Generation limit of the genetic algorithm.
@@ -331,9 +419,11 @@ pub struct OptimizerSettings {
     pub stall_generations: usize,
     /// Relative improvement below which a generation counts as stalled.
     pub tolerance: f64,
-    /// Evaluation budget of the run (`hybrid`: of its genetic phase); `None` means
-    /// `population * max_generations`.
+    /// Evaluation budget of the run (`hybrid`, and every method of the constrained
+    /// formulation: of its global phase); `None` means `population * max_generations`.
     pub max_evaluations: Option<u64>,
+    /// Constrained formulation: evaluation budget of the SQP polish after the global phase.
+    pub polish_evaluations: u64,
     /// `cmaes`: initial step size in the unit box of the design space.
     pub sigma0: f64,
     /// `cmaes`: restarts after the first run, each from a random mean with the population doubled.
@@ -356,21 +446,20 @@ impl OptimizerSettings {
 impl Default for OptimizerSettings {
     fn default() -> Self {
         Self {
-            method: "hybrid".to_string(),
+            method: OptimizerMethod::Hybrid,
+            formulation: Formulation::Thesis,
             population: 100,
             max_generations: 400,
             stall_generations: 40,
             tolerance: 1e-6,
             max_evaluations: None,
+            polish_evaluations: 5_000,
             sigma0: 0.3,
             max_restarts: 6,
             seed: 1,
         }
     }
 }
-
-/// The optimizer methods a mission may name.
-pub const OPTIMIZER_METHODS: [&str; 4] = ["hybrid", "genetic", "gradient", "cmaes"];
 
 /// The propellant pairs a mission may name.
 pub const PROPELLANTS: [&str; 4] = ["lox-rp1", "lox-ch4", "lox-lh2", "lox-ethanol"];
@@ -464,15 +553,16 @@ impl Mission {
         )?;
         self.validate_bounds()?;
         let o = &self.optimizer;
-        if !OPTIMIZER_METHODS.contains(&o.method.as_str()) {
+        if o.formulation == Formulation::Constrained
+            && self.flight.insertion_guidance != InsertionGuidanceKey::ClosedLoop
+        {
             return Err(invalid(
-                "optimizer.method",
-                format!(
-                    "unknown method '{}' (known: {})",
-                    o.method,
-                    OPTIMIZER_METHODS.join(", ")
-                ),
+                "optimizer.formulation",
+                "'constrained' needs flight.insertion_guidance = \"closed-loop\" (its cutoff is a constraint)",
             ));
+        }
+        if o.polish_evaluations == 0 {
+            return Err(invalid("optimizer.polish_evaluations", "must be >= 1"));
         }
         if !(4..=mdo_core::MAX_POPULATION).contains(&o.population) {
             return Err(invalid(

@@ -2,10 +2,12 @@
 //! MDF cascade, with seed, parallel evaluation, checkpoint and resume.
 
 use crate::cascade::{Cascade, FAILURE_OBJECTIVE};
-use crate::mission::OptimizerSettings;
+use crate::constrained::ConstrainedCascade;
+use crate::mission::{Formulation, OptimizerMethod, OptimizerSettings};
 use mdo_core::{
-    Cmaes, CmaesSettings, Executor, Genetic, GeneticSettings, Gradient, GradientSettings, Hybrid,
-    HybridSettings, MdoError, Observer, OptimResult, Solver,
+    Chain, Cmaes, CmaesSettings, Constrained, DesignSpace, Executor, Genetic, GeneticSettings,
+    Gradient, GradientSettings, Hybrid, HybridSettings, MdoError, Observer, OptimResult, Problem,
+    Progress, Ranking, Solver, Sqp, SqpSettings,
 };
 use std::path::PathBuf;
 
@@ -25,7 +27,9 @@ pub struct RunOptions {
     pub resume: bool,
 }
 
-/// Runs the optimizer `settings` names on `cascade`, reporting every generation to `observer`.
+/// Runs the optimizer `settings` names on `cascade`, reporting every generation to `observer`:
+/// under `formulation = "thesis"` the method on eq. 7.1, under `"constrained"` the method on
+/// [`ConstrainedCascade`] ([`constrained_optimize`]).
 ///
 /// # Errors
 /// [`MdoError`] for invalid settings, an unreadable or incompatible checkpoint, or
@@ -36,34 +40,154 @@ pub fn optimize<O: Observer>(
     options: &RunOptions,
     observer: &mut O,
 ) -> Result<OptimResult, MdoError> {
-    let genetic = GeneticSettings {
+    if settings.formulation == Formulation::Constrained {
+        return constrained_optimize(cascade, settings, options, observer);
+    }
+    let genetic = genetic_settings(settings, Ranking::Objective);
+    let run = Run {
+        problem: cascade,
+        space: cascade.space(),
+        settings,
+        options,
+    };
+    match settings.method {
+        OptimizerMethod::Genetic => run.execute(&Genetic::new(genetic), observer),
+        OptimizerMethod::Gradient => {
+            let gradient = Gradient::new(GradientSettings {
+                max_evaluations: settings.budget(),
+                ..GradientSettings::default()
+            });
+            run.execute(&gradient, observer)
+        }
+        OptimizerMethod::Cmaes => run.execute(&Cmaes::new(cmaes_settings(settings)), observer),
+        OptimizerMethod::Hybrid => {
+            let hybrid = Hybrid::new(HybridSettings {
+                genetic,
+                ..HybridSettings::default()
+            });
+            run.execute(&hybrid, observer)
+        }
+    }
+}
+
+/// The constrained formulation (issue 15): the global method with Deb's feasibility rules
+/// (Deb 2000) on [`ConstrainedCascade`], then the SQP polish (Nocedal & Wright Alg. 18.3,
+/// central differences) from its best point as an mdo-core [`Chain`]: `cmaes` and `hybrid`
+/// (the thesis's genetic-then-gradient, its gradient phase the SQP) are chains, `genetic`
+/// the global phase alone, `gradient` the SQP alone from a random point. The result is in
+/// the cascade's full design space (section 7.2), so reports and design files are those of
+/// every run.
+///
+/// # Errors
+/// As [`optimize`].
+pub fn constrained_optimize<O: Observer>(
+    cascade: &Cascade,
+    settings: &OptimizerSettings,
+    options: &RunOptions,
+    observer: &mut O,
+) -> Result<OptimResult, MdoError> {
+    let problem = ConstrainedCascade::try_new(cascade)
+        .map_err(|e| MdoError::InvalidPoint(format!("constrained formulation: {e}")))?;
+    constrained_run(&problem, settings, options, observer)
+}
+
+/// [`constrained_optimize`] on a given constrained problem (for example with `Delta t_n`
+/// left free, the measurement of docs/performance.md).
+///
+/// # Errors
+/// As [`optimize`].
+pub fn constrained_run<O: Observer>(
+    problem: &ConstrainedCascade<'_>,
+    settings: &OptimizerSettings,
+    options: &RunOptions,
+    observer: &mut O,
+) -> Result<OptimResult, MdoError> {
+    let wrapped = Constrained(problem.clone());
+    let run = Run {
+        problem: &wrapped,
+        space: problem.space(),
+        settings,
+        options,
+    };
+    let mut expanding = Expanding {
+        problem,
+        inner: observer,
+    };
+    let polish = Sqp::new(SqpSettings {
+        max_evaluations: settings.polish_evaluations,
+        ..SqpSettings::default()
+    });
+    let ranking = Ranking::Feasibility;
+    let result = match settings.method {
+        OptimizerMethod::Cmaes => {
+            let global = Cmaes::new(CmaesSettings {
+                ranking,
+                ..cmaes_settings(settings)
+            });
+            run.execute(
+                &Chain {
+                    global,
+                    local: polish,
+                },
+                &mut expanding,
+            )
+        }
+        OptimizerMethod::Hybrid => {
+            let global = Genetic::new(genetic_settings(settings, ranking));
+            run.execute(
+                &Chain {
+                    global,
+                    local: polish,
+                },
+                &mut expanding,
+            )
+        }
+        OptimizerMethod::Genetic => run.execute(
+            &Genetic::new(genetic_settings(settings, ranking)),
+            &mut expanding,
+        ),
+        OptimizerMethod::Gradient => run.execute(&polish, &mut expanding),
+    }?;
+    let best_point = problem.expand(&result.best_point);
+    let full = problem.cascade().space();
+    Ok(OptimResult {
+        variables: full.names().iter().map(|s| s.to_string()).collect(),
+        best_unit_point: full.try_to_unit(&best_point)?,
+        best_point,
+        ..result
+    })
+}
+
+/// Forwards progress with the best point expanded to the full design vector.
+struct Expanding<'p, 'c, 'o, O> {
+    problem: &'p ConstrainedCascade<'c>,
+    inner: &'o mut O,
+}
+
+impl<O: Observer> Observer for Expanding<'_, '_, '_, O> {
+    fn observe(&mut self, p: &Progress<'_>) {
+        let full = self.problem.expand(p.best_point);
+        self.inner.observe(&Progress {
+            best_point: &full,
+            ..*p
+        });
+    }
+
+    fn should_stop(&mut self) -> bool {
+        self.inner.should_stop()
+    }
+}
+
+/// The genetic algorithm of the mission's settings with `ranking`.
+fn genetic_settings(settings: &OptimizerSettings, ranking: Ranking) -> GeneticSettings {
+    GeneticSettings {
         population_size: settings.population,
         max_generations: settings.max_generations as u64,
         stall_generations: settings.stall_generations as u64,
         stall_tolerance: settings.tolerance,
         max_evaluations: settings.budget(),
+        ranking,
         ..GeneticSettings::default()
-    };
-    match settings.method.as_str() {
-        "genetic" => execute(&Genetic::new(genetic), cascade, settings, options, observer),
-        "gradient" => {
-            let gradient = Gradient::new(GradientSettings {
-                max_evaluations: settings.budget(),
-                ..GradientSettings::default()
-            });
-            execute(&gradient, cascade, settings, options, observer)
-        }
-        "cmaes" => {
-            let cmaes = Cmaes::new(cmaes_settings(settings));
-            execute(&cmaes, cascade, settings, options, observer)
-        }
-        _ => {
-            let hybrid = Hybrid::new(HybridSettings {
-                genetic,
-                ..HybridSettings::default()
-            });
-            execute(&hybrid, cascade, settings, options, observer)
-        }
     }
 }
 
@@ -83,26 +207,35 @@ pub fn cmaes_settings(settings: &OptimizerSettings) -> CmaesSettings {
     }
 }
 
-fn execute<S: Solver, O: Observer>(
-    solver: &S,
-    cascade: &Cascade,
-    settings: &OptimizerSettings,
-    options: &RunOptions,
-    observer: &mut O,
-) -> Result<OptimResult, MdoError> {
-    let mut executor = Executor::new(solver, cascade, cascade.space())
-        .seed(options.seed.unwrap_or(settings.seed))
-        .parallel(options.parallel)
-        .failure_objective(FAILURE_OBJECTIVE);
-    if let Some(path) = &options.checkpoint {
-        executor = executor.checkpoint(path, CHECKPOINT_EVERY_GENERATIONS);
-        if options.resume {
-            return executor.resume(path, observer);
+/// One run's problem, space and options.
+struct Run<'a, P: ?Sized> {
+    problem: &'a P,
+    space: &'a DesignSpace,
+    settings: &'a OptimizerSettings,
+    options: &'a RunOptions,
+}
+
+impl<P: Problem + ?Sized> Run<'_, P> {
+    fn execute<S: Solver, O: Observer>(
+        &self,
+        solver: &S,
+        observer: &mut O,
+    ) -> Result<OptimResult, MdoError> {
+        let options = self.options;
+        let mut executor = Executor::new(solver, self.problem, self.space)
+            .seed(options.seed.unwrap_or(self.settings.seed))
+            .parallel(options.parallel)
+            .failure_objective(FAILURE_OBJECTIVE);
+        if let Some(path) = &options.checkpoint {
+            executor = executor.checkpoint(path, CHECKPOINT_EVERY_GENERATIONS);
+            if options.resume {
+                return executor.resume(path, observer);
+            }
+        } else if options.resume {
+            return Err(MdoError::Checkpoint(
+                "resume needs a checkpoint file".into(),
+            ));
         }
-    } else if options.resume {
-        return Err(MdoError::Checkpoint(
-            "resume needs a checkpoint file".into(),
-        ));
+        executor.run(observer)
     }
-    executor.run(observer)
 }

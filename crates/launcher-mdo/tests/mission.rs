@@ -55,7 +55,7 @@ fn bad_values_name_their_key() {
 #[test]
 fn the_nominal_optimizer_is_the_documented_cma_es_recipe() {
     let o = Mission::from_toml_str(NOMINAL).unwrap().optimizer;
-    assert_eq!(o.method, "cmaes");
+    assert_eq!(o.method.name(), "cmaes");
     assert_eq!(
         (o.population, o.stall_generations, o.max_restarts),
         (100, 50, 2)
@@ -72,4 +72,38 @@ fn unknown_keys_are_rejected_with_their_name_and_line() {
     let msg = key_of(&text);
     assert!(msg.contains("mas_kg") && msg.contains("line"), "{msg}");
     assert!(!msg.contains('\n'));
+}
+
+#[test]
+fn optimizer_choices_are_closed_and_named_with_their_allowed_values() {
+    use launcher_mdo::mission::{Formulation, OptimizerMethod};
+    let m = Mission::from_toml_str(NOMINAL).unwrap();
+    assert_eq!(m.optimizer.formulation, Formulation::Constrained);
+    assert_eq!(m.optimizer.method, OptimizerMethod::Cmaes);
+    let bad_method = NOMINAL.replace("method = \"cmaes\"", "method = \"simplex\"");
+    let msg = key_of(&bad_method);
+    assert!(
+        msg.contains("optimizer.method") && msg.contains("hybrid, genetic, gradient, cmaes"),
+        "{msg}"
+    );
+    let bad_form = NOMINAL.replace("formulation = \"constrained\"", "formulation = \"penalty\"");
+    let msg = key_of(&bad_form);
+    assert!(
+        msg.contains("optimizer.formulation") && msg.contains("thesis, constrained"),
+        "{msg}"
+    );
+    // The constrained formulation's cutoff constraints are those of the closed loop.
+    let open_loop = NOMINAL.replace(
+        "insertion_guidance = \"closed-loop\"",
+        "insertion_guidance = \"thesis\"",
+    );
+    assert_eq!(key_of(&open_loop), "optimizer.formulation");
+    let thesis = open_loop.replace("formulation = \"constrained\"", "formulation = \"thesis\"");
+    assert_eq!(
+        Mission::from_toml_str(&thesis)
+            .unwrap()
+            .optimizer
+            .formulation,
+        Formulation::Thesis
+    );
 }

@@ -9,7 +9,7 @@ use std::path::Path;
 fn tiny() -> Mission {
     let text = include_str!("../../../examples/missions/nominal.toml");
     let mut m = Mission::from_toml_str(text).unwrap();
-    m.optimizer.method = "genetic".into();
+    m.optimizer.method = launcher_mdo::mission::OptimizerMethod::Genetic;
     m.optimizer.population = 8;
     m.optimizer.max_generations = 12;
     m

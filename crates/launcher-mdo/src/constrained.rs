@@ -1,0 +1,308 @@
+//! The constrained formulation of the MDO problem (issue 15, item 3): minimize the lift-off
+//! mass subject to the closed-loop cutoff and the section 7.4 limits as inequalities,
+//! instead of multiplying them into the objective as eq. 7.1 does.
+//!
+//! In the standard form of Nocedal & Wright (2006, eq. 12.1) that mdo-core's
+//! [`ConstrainedProblem`] takes, for `n` stages:
+//!
+//! ```text
+//! minimize   f(x) = M_start(x) / 1 t
+//! subject to g(x) >= 0, l <= x <= u, with the 12 + 4n - 2 components of g:
+//!   (m_cutoff - m_min) / 10 kg                       cutoff reached, propellant left
+//!   1 - (e_k / tol_k)^2, k = r, V, gamma, i           cutoff errors inside the tolerances
+//!   1 - n_x / n_x,max,  1 - n_y / n_y,max,  1 - q / q_max          loads, dynamic pressure
+//!   1 - (d_k / 1 deg)^2, d = gamma - gamma_d, chi - chi_d, alpha, beta   end of the
+//!                                                     primary active guidance (section 7.4)
+//!   1 - (L/D) / max, 1 - (D_e/D) / max                each stage: fineness, nozzle exit
+//!   (D_k - D_k+1) / D_k, 1 - (D_k/D_k+1) / max        each interstage: no negative
+//!                                                     transition, diameter ratio
+//! ```
+//!
+//! `m_cutoff` is the signed propellant margin of the closed-loop cutoff
+//! ([`ascent_dynamics::InsertionOutcome::propellant_margin_kg`], negative when the stage
+//! burns out first, continuous through zero) and `m_min` = [`MIN_PROPELLANT_MARGIN_KG`];
+//! the tolerances are [`ascent_dynamics::InsertionTolerances`]' defaults (1 km, 1 m/s,
+//! 0.01 deg, 0.01 deg), which keep the orbit flown afterwards within 5 km of the target.
+//! The angle and error constraints are squared so that they are smooth where they are met
+//! with room; every component is scaled to order one. A flight that never reaches the
+//! insertion phase gets [`MISSING_CONSTRAINT`] for the constraints it has no value of.
+//!
+//! The design vector drops the coordinates that carry no information (section 7.2 keeps
+//! them for the thesis's layout): the diameters of stages 2..n of a constant-diameter
+//! launcher, which the cascade ties to `D_1`, and the last stage's active guidance ratio
+//! `Delta t_n`, which under closed-loop guidance only sets when the guidance takes over
+//! from the gravity turn; it is fixed at [`FINAL_ACTIVE_RATIO`], the upper bound of the
+//! section 8.1 interval, because the measured optimum with `Delta t_n` free sits there
+//! (docs/performance.md, "Upper-stage steering").
+
+use crate::cascade::{Cascade, CascadeError, Evaluation};
+use crate::mission::{Architecture, ConstraintLimits};
+use crate::objective::{ALIGNMENT_TOLERANCE_DEG, GUIDANCE_TOLERANCE_DEG, StageGeometry};
+use ascent_dynamics::{InsertionTolerances, MissionError};
+use mdo_core::{ConstrainedProblem, ConstraintCounts, DesignSpace, EvaluationError, Problem};
+
+/// Least propellant left at the closed-loop cutoff of a feasible design, kg: a residual
+/// that keeps the cutoff ahead of burnout within the SQP's feasibility tolerance (0.1 % of
+/// the nominal upper stage's propellant, far below a real flight performance reserve).
+pub const MIN_PROPELLANT_MARGIN_KG: f64 = 1.0;
+/// Scale of the propellant-margin constraint, kg.
+pub const MARGIN_SCALE_KG: f64 = 10.0;
+/// Value of a constraint the flight has no measure of (it ended before that point):
+/// far outside any flown design's, so Deb's rules rank every flown design above it.
+pub const MISSING_CONSTRAINT: f64 = -100.0;
+/// The last stage's active / total guidance time under the constrained formulation: the
+/// closed-loop guidance takes over after the first 5 % of the burn.
+pub const FINAL_ACTIVE_RATIO: f64 = 0.95;
+
+/// Constraints of the cutoff (margin and four errors), of the flight (two loads, dynamic
+/// pressure) and of the primary guidance end.
+const FLIGHT_CONSTRAINTS: usize = 5 + 3 + 4;
+
+/// How a reduced coordinate of the full design vector is filled.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Fill {
+    /// From the reduced vector, at this index.
+    Free(usize),
+    /// Tied to another full-vector coordinate (a constant-diameter stage's `D_k = D_1`).
+    Tied(usize),
+    /// A constant.
+    Fixed(f64),
+}
+
+/// The cascade under the constrained formulation: a [`ConstrainedProblem`] over the
+/// reduced design space.
+#[derive(Debug, Clone)]
+pub struct ConstrainedCascade<'a> {
+    cascade: &'a Cascade,
+    space: DesignSpace,
+    fill: Vec<Fill>,
+    counts: ConstraintCounts,
+    tolerances: InsertionTolerances,
+}
+
+impl<'a> ConstrainedCascade<'a> {
+    /// The constrained formulation of `cascade`, with `Delta t_n` fixed at
+    /// [`FINAL_ACTIVE_RATIO`] (clamped into its bounds).
+    ///
+    /// # Errors
+    /// [`CascadeError::Design`] when the reduced space cannot be made.
+    pub fn try_new(cascade: &'a Cascade) -> Result<Self, CascadeError> {
+        Self::with_final_active_ratio(cascade, Some(FINAL_ACTIVE_RATIO))
+    }
+
+    /// As [`ConstrainedCascade::try_new`] with `Delta t_n` fixed at `ratio` (clamped into
+    /// its bounds), or left in the design vector when `None` (the measurement that chose
+    /// [`FINAL_ACTIVE_RATIO`]).
+    ///
+    /// # Errors
+    /// [`CascadeError::Design`] when the reduced space cannot be made.
+    pub fn with_final_active_ratio(
+        cascade: &'a Cascade,
+        ratio: Option<f64>,
+    ) -> Result<Self, CascadeError> {
+        let layout = cascade.layout();
+        let full = cascade.space().variables();
+        let last = full.len() - 1;
+        let mut variables = Vec::with_capacity(full.len());
+        let fill = full
+            .iter()
+            .enumerate()
+            .map(|(i, v)| {
+                let tied = layout.architecture == Architecture::ConstantDiameter
+                    && i > crate::design::PER_STAGE
+                    && i < crate::design::PER_STAGE * layout.stages
+                    && i % crate::design::PER_STAGE == 1;
+                match (tied, ratio) {
+                    (true, _) => Fill::Tied(1),
+                    (false, Some(r)) if i == last => Fill::Fixed(r.clamp(v.lower(), v.upper())),
+                    _ => {
+                        variables.push(v.clone());
+                        Fill::Free(variables.len() - 1)
+                    }
+                }
+            })
+            .collect();
+        let space = DesignSpace::try_new(variables).map_err(crate::DesignError::from)?;
+        let n = layout.stages;
+        Ok(Self {
+            cascade,
+            space,
+            fill,
+            counts: ConstraintCounts {
+                equalities: 0,
+                inequalities: FLIGHT_CONSTRAINTS + 2 * n + 2 * (n - 1),
+            },
+            tolerances: InsertionTolerances::default(),
+        })
+    }
+
+    /// The reduced design space the solvers search.
+    pub fn space(&self) -> &DesignSpace {
+        &self.space
+    }
+
+    /// The cascade evaluated.
+    pub fn cascade(&self) -> &Cascade {
+        self.cascade
+    }
+
+    /// The full design vector (the cascade's layout, section 7.2) of reduced point `x`.
+    pub fn expand(&self, x: &[f64]) -> Vec<f64> {
+        let mut full = vec![0.0; self.fill.len()];
+        for (i, f) in self.fill.iter().enumerate() {
+            full[i] = match *f {
+                Fill::Free(k) => x[k],
+                Fill::Fixed(v) => v,
+                Fill::Tied(_) => 0.0,
+            };
+        }
+        for (i, f) in self.fill.iter().enumerate() {
+            if let Fill::Tied(j) = *f {
+                full[i] = full[j];
+            }
+        }
+        full
+    }
+
+    /// The reduced point of full design vector `x` (the free coordinates).
+    pub fn reduce(&self, x: &[f64]) -> Vec<f64> {
+        self.fill
+            .iter()
+            .zip(x)
+            .filter_map(|(f, v)| matches!(f, Fill::Free(_)).then_some(*v))
+            .collect()
+    }
+
+    /// Names of the constraints, in the order [`ConstrainedProblem::evaluate`] writes them.
+    pub fn constraint_names(&self) -> Vec<String> {
+        let mut names: Vec<String> = [
+            "propellant_margin",
+            "cutoff_radius",
+            "cutoff_speed",
+            "cutoff_flight_path_angle",
+            "cutoff_inclination",
+            "axial_load",
+            "normal_load",
+            "dynamic_pressure",
+            "guidance_gamma",
+            "guidance_chi",
+            "alignment_alpha",
+            "alignment_beta",
+        ]
+        .map(String::from)
+        .to_vec();
+        let n = self.cascade.layout().stages;
+        for k in 1..=n {
+            names.push(format!("stage{k}_fineness"));
+            names.push(format!("stage{k}_nozzle_exit"));
+        }
+        for k in 1..n {
+            names.push(format!("interstage{k}_transition"));
+            names.push(format!("interstage{k}_diameter_ratio"));
+        }
+        names
+    }
+
+    /// Writes the constraint values `g >= 0` of evaluation `e` into `g`.
+    fn constraints(&self, e: &Evaluation, g: &mut [f64]) {
+        g.fill(MISSING_CONSTRAINT);
+        let limits = self.cascade.limits();
+        let (flight, arch) = g.split_at_mut(FLIGHT_CONSTRAINTS);
+        architecture_constraints(&StageGeometry::of(&e.launcher), limits, arch);
+        let Ok(s) = &e.flight else { return };
+        if let Some(o) = s.insertion {
+            let t = &self.tolerances;
+            flight[0] = (o.propellant_margin_kg - MIN_PROPELLANT_MARGIN_KG) / MARGIN_SCALE_KG;
+            for (slot, (err, tol)) in flight[1..5].iter_mut().zip([
+                (o.radius_error_m, t.radius_m),
+                (o.speed_error_m_s, t.speed_m_s),
+                (o.flight_path_angle_rad, t.flight_path_angle_rad),
+                (o.inclination_error_rad, t.inclination_rad),
+            ]) {
+                *slot = 1.0 - (err / tol).powi(2);
+            }
+        }
+        let m = &s.maxima;
+        flight[5] = 1.0 - m.axial_load_factor / limits.max_axial_load_g;
+        flight[6] = 1.0 - m.normal_load_factor / limits.max_normal_load_g;
+        flight[7] = 1.0 - m.dynamic_pressure_pa / (limits.max_dynamic_pressure_kpa * 1e3);
+        if let (Some(end), Some(target)) = (s.primary_guidance_end, e.design.guidance.first()) {
+            let chi_d = -target.azimuth_d_rad;
+            let wrap = |a: f64| (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU);
+            for (slot, (d, tol)) in flight[8..12].iter_mut().zip([
+                (end.gamma_rad - target.gamma_d_rad, GUIDANCE_TOLERANCE_DEG),
+                (
+                    wrap(end.chi_rad - chi_d) - std::f64::consts::PI,
+                    GUIDANCE_TOLERANCE_DEG,
+                ),
+                (end.alpha_rad, ALIGNMENT_TOLERANCE_DEG),
+                (end.beta_rad, ALIGNMENT_TOLERANCE_DEG),
+            ]) {
+                *slot = 1.0 - (d.to_degrees() / tol).powi(2);
+            }
+        }
+    }
+}
+
+/// The architecture constraints of section 7.4 as `g >= 0`, two per stage (fineness,
+/// nozzle exit within the diameter) then two per interstage (no negative transition,
+/// diameter ratio): the limits of [`crate::objective::architecture_index`].
+fn architecture_constraints(stages: &[StageGeometry], limits: &ConstraintLimits, g: &mut [f64]) {
+    let (per_stage, per_pair) = g.split_at_mut(2 * stages.len());
+    for (s, slot) in stages.iter().zip(per_stage.chunks_mut(2)) {
+        slot[0] = 1.0 - s.length_m / s.diameter_m / limits.max_stage_fineness;
+        slot[1] = 1.0 - s.nozzle_exit_diameter_m / s.diameter_m / limits.max_nozzle_exit_fraction;
+    }
+    for (w, slot) in stages.windows(2).zip(per_pair.chunks_mut(2)) {
+        slot[0] = (w[0].diameter_m - w[1].diameter_m) / w[0].diameter_m;
+        slot[1] = 1.0 - w[0].diameter_m / w[1].diameter_m / limits.max_diameter_ratio;
+    }
+}
+
+/// Why a constrained evaluation failed: the launcher could not be built or flown.
+#[derive(Debug, thiserror::Error)]
+enum Failure {
+    #[error(transparent)]
+    Cascade(#[from] CascadeError),
+    #[error("flight: {0}")]
+    Flight(MissionError),
+}
+
+impl ConstrainedProblem for ConstrainedCascade<'_> {
+    fn counts(&self) -> ConstraintCounts {
+        self.counts
+    }
+
+    fn evaluate(
+        &self,
+        x: &[f64],
+        _equalities: &mut [f64],
+        inequalities: &mut [f64],
+    ) -> Result<f64, EvaluationError> {
+        let e = self
+            .cascade
+            .evaluate_design(&self.expand(x))
+            .map_err(Failure::from)?;
+        if let Err(err) = &e.flight {
+            return Err(Failure::Flight(err.clone()).into());
+        }
+        self.constraints(&e, inequalities);
+        Ok(e.lift_off_mass_kg * 1e-3)
+    }
+
+    fn diagnostics(&self, x: &[f64]) -> Vec<(String, f64)> {
+        let full = self.expand(x);
+        let mut d = self.cascade.diagnostics(&full);
+        if let Ok(e) = self.cascade.evaluate_design(&full) {
+            let mut g = vec![0.0; self.counts.total()];
+            self.constraints(&e, &mut g);
+            d.extend(
+                self.constraint_names()
+                    .into_iter()
+                    .zip(g)
+                    .map(|(name, v)| (format!("g_{name}"), v)),
+            );
+        }
+        d
+    }
+}

@@ -1,0 +1,242 @@
+//! The nominal mission's acceptance benchmark of issue 15 (docs/performance.md): seeds of
+//! the constrained formulation (lift-off mass subject to the closed-loop cutoff and the
+//! section 7.4 limits, CMA-ES then SQP) against the thesis recipe (eq. 7.1 penalty, eq. 6.3
+//! insertion, IPOP-CMA-ES with 250 000 evaluations, main's `nominal.toml` of 2026-12-24)
+//! and the thesis's hybrid (genetic algorithm then gradient, here SQP) on the constrained
+//! formulation, all measured in the same process one after the other.
+//!
+//! ```text
+//! cargo run --release --example nominal_benchmark -- [--recipes constrained,thesis,hybrid]
+//!     [--seeds 1-5] [--threads N] [--free-final-ratio]
+//! ```
+//!
+//! Per seed it prints one line: evaluations, trajectory flights (every flight flown,
+//! `ascent_dynamics::flights_flown`), wall time, lift-off mass, feasibility, the insertion
+//! flown two revolutions with J2 and no drag (`coast::insertion_orbit`: min, max, mean
+//! geocentric altitude) and the inclination error at separation; then the spread of each
+//! recipe's masses against its best. `--free-final-ratio` leaves the last stage's active
+//! guidance ratio in the constrained design vector (the measurement behind
+//! `launcher_mdo::constrained::FINAL_ACTIVE_RATIO`) and prints where the optimum puts it.
+
+use launcher_mdo::constrained::ConstrainedCascade;
+use launcher_mdo::feasibility::{Outcome, Verdict};
+use launcher_mdo::mission::{
+    FlightSettings, Formulation, InsertionGuidanceKey, IntegrationKey, OptimizerMethod,
+};
+use launcher_mdo::optimize::constrained_run;
+use launcher_mdo::report::InsertionOrbitReport;
+use launcher_mdo::{Cascade, Mission, RunOptions, optimize};
+use mdo_core::{OptimResult, Progress};
+use std::error::Error;
+use std::time::Instant;
+
+const NOMINAL: &str = include_str!("missions/nominal.toml");
+
+/// The recipes compared.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Recipe {
+    /// The mission file's own recipe when it is the constrained formulation (CMA-ES + SQP).
+    Constrained,
+    /// Main's recipe of 2026-12-24 (eq. 7.1, eq. 6.3, adaptive steps, IPOP-CMA-ES 250 000).
+    Thesis,
+    /// The thesis's hybrid (GA, then SQP) on the constrained formulation.
+    Hybrid,
+}
+
+impl Recipe {
+    fn parse(s: &str) -> Result<Self, String> {
+        match s {
+            "constrained" => Ok(Self::Constrained),
+            "thesis" => Ok(Self::Thesis),
+            "hybrid" => Ok(Self::Hybrid),
+            _ => Err(format!(
+                "--recipes: unknown recipe '{s}' (known: constrained, thesis, hybrid)"
+            )),
+        }
+    }
+
+    /// The nominal mission under this recipe.
+    fn mission(self) -> Result<Mission, Box<dyn Error>> {
+        let mut m = Mission::from_toml_str(NOMINAL)?;
+        let o = &mut m.optimizer;
+        match self {
+            Self::Constrained => {
+                if o.formulation != Formulation::Constrained {
+                    return Err("nominal.toml is not the constrained formulation".into());
+                }
+            }
+            Self::Thesis => {
+                m.flight = FlightSettings::default();
+                o.formulation = Formulation::Thesis;
+                o.method = OptimizerMethod::Cmaes;
+                o.population = 100;
+                o.stall_generations = 50;
+                o.tolerance = 1e-4;
+                o.max_restarts = 2;
+                o.max_evaluations = Some(250_000);
+            }
+            Self::Hybrid => {
+                m.flight = FlightSettings {
+                    insertion_guidance: InsertionGuidanceKey::ClosedLoop,
+                    integration: IntegrationKey::Scheduled,
+                };
+                o.formulation = Formulation::Constrained;
+                o.method = OptimizerMethod::Hybrid;
+                // The thesis's population of 100 (section 8.2); the genetic phase ends on
+                // the stall rule of the mission's recipe.
+                o.population = 100;
+                o.max_generations = 250;
+            }
+        }
+        m.validate()?;
+        Ok(m)
+    }
+}
+
+struct Args {
+    recipes: Vec<Recipe>,
+    seeds: Vec<u64>,
+    threads: Option<usize>,
+    free_final_ratio: bool,
+}
+
+fn parse_seeds(s: &str) -> Result<Vec<u64>, String> {
+    let bad = |_| format!("--seeds: '{s}' is not N or N-M");
+    match s.split_once('-') {
+        Some((a, b)) => Ok((a.parse().map_err(bad)?..=b.parse().map_err(bad)?).collect()),
+        None => Ok(vec![s.parse().map_err(bad)?]),
+    }
+}
+
+fn parse_args() -> Result<Args, String> {
+    let mut args = Args {
+        recipes: vec![Recipe::Constrained, Recipe::Thesis, Recipe::Hybrid],
+        seeds: (1..=5).collect(),
+        threads: None,
+        free_final_ratio: false,
+    };
+    let mut it = std::env::args().skip(1);
+    while let Some(a) = it.next() {
+        let mut value = || it.next().ok_or(format!("{a}: needs a value"));
+        match a.as_str() {
+            "--recipes" => {
+                args.recipes = value()?
+                    .split(',')
+                    .map(Recipe::parse)
+                    .collect::<Result<_, _>>()?;
+            }
+            "--seeds" => args.seeds = parse_seeds(&value()?)?,
+            "--threads" => {
+                args.threads = Some(value()?.parse().map_err(|_| "--threads: not a count")?)
+            }
+            "--free-final-ratio" => args.free_final_ratio = true,
+            _ => return Err(format!("unknown argument '{a}'")),
+        }
+    }
+    Ok(args)
+}
+
+/// One seed's measured figures.
+struct Row {
+    mass_kg: f64,
+}
+
+fn run_seed(
+    recipe: Recipe,
+    mission: &Mission,
+    cascade: &Cascade,
+    seed: u64,
+    free_final_ratio: bool,
+) -> Result<Row, Box<dyn Error>> {
+    let options = RunOptions {
+        seed: Some(seed),
+        parallel: true,
+        ..RunOptions::default()
+    };
+    let flights0 = ascent_dynamics::flights_flown();
+    let t0 = Instant::now();
+    // Progress to stderr every 10 s of wall time (the figures are on stdout).
+    let mut last = 0.0;
+    let mut observer = |p: &Progress<'_>| {
+        let t = p.elapsed.as_secs_f64();
+        if t - last >= 10.0 {
+            last = t;
+            eprintln!(
+                "  {t:>6.1} s {:>7} evals gen {:>5} {} best {:.6} violation {:.3e}",
+                p.evaluations, p.generation, p.phase, p.best_objective, p.best_violation
+            );
+        }
+    };
+    let r: OptimResult = if free_final_ratio && recipe != Recipe::Thesis {
+        let problem = ConstrainedCascade::with_final_active_ratio(cascade, None)?;
+        constrained_run(&problem, &mission.optimizer, &options, &mut observer)?
+    } else {
+        optimize(cascade, &mission.optimizer, &options, &mut observer)?
+    };
+    let wall = t0.elapsed().as_secs_f64();
+    let flights = ascent_dynamics::flights_flown() - flights0;
+    let e = cascade.evaluate_design(&r.best_point)?;
+    let verdict = Verdict::of(
+        &Outcome::from(&e),
+        cascade.ascent().env(),
+        mission.orbit.altitude_km,
+        mission.orbit.max_orbit_index,
+    );
+    let (band, incl) = match &e.flight {
+        Ok(s) => (
+            InsertionOrbitReport::of(s, cascade.ascent().env()),
+            s.elements
+                .map(|el| el.inc_rad.to_degrees() - mission.orbit.inclination_deg),
+        ),
+        Err(_) => (None, None),
+    };
+    let band = band.map_or("no orbit".to_string(), |o| {
+        format!(
+            "{:.2}-{:.2} km mean {:.2}",
+            o.min_altitude_km, o.max_altitude_km, o.mean_altitude_km
+        )
+    });
+    let dt_n = r.best_point.last().copied().unwrap_or(f64::NAN);
+    println!(
+        "{recipe:?} seed {seed}: {} evals, {flights} flights, {wall:.1} s, M0 {:.2} kg, feasible {}{}, \
+         orbit {band}, di {:+.5} deg, {:?}, dt_n {dt_n:.4}",
+        r.evaluations,
+        e.lift_off_mass_kg,
+        verdict.feasible,
+        if verdict.feasible {
+            String::new()
+        } else {
+            format!(" ({})", verdict.infeasible_reasons.join("; "))
+        },
+        incl.unwrap_or(f64::NAN),
+        r.termination,
+    );
+    Ok(Row {
+        mass_kg: e.lift_off_mass_kg,
+    })
+}
+
+fn main() -> Result<(), Box<dyn Error>> {
+    let args = parse_args()?;
+    if let Some(n) = args.threads {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build_global()?;
+    }
+    for &recipe in &args.recipes {
+        let mission = recipe.mission()?;
+        let cascade = Cascade::try_new(&mission)?;
+        let mut masses = Vec::new();
+        for &seed in &args.seeds {
+            let row = run_seed(recipe, &mission, &cascade, seed, args.free_final_ratio)?;
+            masses.push(row.mass_kg);
+        }
+        let best = masses.iter().copied().fold(f64::INFINITY, f64::min);
+        let worst = masses.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        println!(
+            "{recipe:?}: best {best:.2} kg, worst {worst:.2} kg, spread {:.3} % of the best",
+            (worst - best) / best * 100.0
+        );
+    }
+    Ok(())
+}
