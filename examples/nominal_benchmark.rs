@@ -98,6 +98,7 @@ struct Args {
     seeds: Vec<u64>,
     threads: Option<usize>,
     free_final_ratio: bool,
+    out: Option<std::path::PathBuf>,
 }
 
 fn parse_seeds(s: &str) -> Result<Vec<u64>, String> {
@@ -114,6 +115,7 @@ fn parse_args() -> Result<Args, String> {
         seeds: (1..=5).collect(),
         threads: None,
         free_final_ratio: false,
+        out: None,
     };
     let mut it = std::env::args().skip(1);
     while let Some(a) = it.next() {
@@ -130,6 +132,7 @@ fn parse_args() -> Result<Args, String> {
                 args.threads = Some(value()?.parse().map_err(|_| "--threads: not a count")?)
             }
             "--free-final-ratio" => args.free_final_ratio = true,
+            "--out" => args.out = Some(value()?.into()),
             _ => return Err(format!("unknown argument '{a}'")),
         }
     }
@@ -139,6 +142,7 @@ fn parse_args() -> Result<Args, String> {
 /// One seed's measured figures.
 struct Row {
     mass_kg: f64,
+    best_point: Vec<f64>,
 }
 
 fn run_seed(
@@ -213,7 +217,58 @@ fn run_seed(
     );
     Ok(Row {
         mass_kg: e.lift_off_mass_kg,
+        best_point: r.best_point,
     })
+}
+
+/// Writes `x` in the form of tests/data/nominal_optimum.csv.
+fn write_design(
+    path: &std::path::Path,
+    cascade: &Cascade,
+    mass_kg: f64,
+    x: &[f64],
+) -> std::io::Result<()> {
+    let mut text = format!("name,value\nlift_off_mass_kg,{mass_kg:.1}\n");
+    for (name, v) in cascade.space().names().iter().zip(x) {
+        text.push_str(&format!("{name},{v:?}\n"));
+    }
+    std::fs::write(path, text)
+}
+
+/// The upper-stage steering measurement: SQP from `x` (an optimum with `Delta t_n` fixed)
+/// with `Delta t_n` freed, and the propellant margin at `x` for a sweep of `Delta t_n`.
+fn steering(mission: &Mission, cascade: &Cascade, x: &[f64]) -> Result<(), Box<dyn Error>> {
+    use mdo_core::{Constrained, Executor, Sqp, SqpSettings};
+    let last = x.len() - 1;
+    for ratio in [0.3, 0.5, 0.7, 0.8, 0.9, 0.95] {
+        let mut y = x.to_vec();
+        y[last] = ratio;
+        let e = cascade.evaluate_design(&y)?;
+        let margin = e
+            .flight
+            .as_ref()
+            .ok()
+            .and_then(|s| s.insertion)
+            .map_or(f64::NAN, |o| o.propellant_margin_kg);
+        println!("steering: Delta t_n {ratio:.2}: propellant left at cutoff {margin:+.2} kg");
+    }
+    let problem = ConstrainedCascade::with_final_active_ratio(cascade, None)?;
+    let sqp = Sqp::new(SqpSettings {
+        initial_point: Some(problem.reduce(x)),
+        max_evaluations: mission.optimizer.polish_evaluations,
+        ..SqpSettings::default()
+    });
+    let wrapped = Constrained(problem.clone());
+    let r = Executor::new(&sqp, &wrapped, problem.space())
+        .seed(1)
+        .run(&mut |_: &Progress<'_>| {})?;
+    let full = problem.expand(&r.best_point);
+    let e = cascade.evaluate_design(&full)?;
+    println!(
+        "steering: SQP with Delta t_n free from the fixed-ratio optimum: Delta t_n {:.4}, M0 {:.2} kg, violation {:.2e}, {} evals, {:?}",
+        full[last], e.lift_off_mass_kg, r.best_violation, r.evaluations, r.termination
+    );
+    Ok(())
 }
 
 fn main() -> Result<(), Box<dyn Error>> {
@@ -230,6 +285,15 @@ fn main() -> Result<(), Box<dyn Error>> {
         for &seed in &args.seeds {
             let row = run_seed(recipe, &mission, &cascade, seed, args.free_final_ratio)?;
             masses.push(row.mass_kg);
+            if let Some(dir) = &args.out {
+                std::fs::create_dir_all(dir)?;
+                let path = dir.join(format!("{recipe:?}_seed{seed}.csv").to_lowercase());
+                write_design(&path, &cascade, row.mass_kg, &row.best_point)?;
+            }
+            // The steering measurement from the first seed's optimum.
+            if recipe == Recipe::Constrained && !args.free_final_ratio && masses.len() == 1 {
+                steering(&mission, &cascade, &row.best_point)?;
+            }
         }
         let best = masses.iter().copied().fold(f64::INFINITY, f64::min);
         let worst = masses.iter().copied().fold(f64::NEG_INFINITY, f64::max);

@@ -9,6 +9,11 @@
 //! `orbit.max_orbit_index`. The eccentricity must also be that of an orbit whose perigee and
 //! apogee stay within [`ALTITUDE_BAND_KM`] of the target circle, `e <= band / a_target`
 //! (the Fig. 6.2 check of docs/validation.md), taken with the target's `mu_c` as eq. 7.2.
+//! A closed-loop insertion is judged by what its guidance is specified to: a cutoff state
+//! within [`ascent_dynamics::InsertionTolerances`] of the mean J2 circle passes the
+//! insertion check, and an orbit that stays within the band over two revolutions flown with
+//! J2 ([`ascent_dynamics::insertion_orbit`]) passes the eccentricity check (a circle in the
+//! J2 field has an osculating eccentricity of about 1.2e-3 at 400 km, above `band / a`).
 
 use ascent_dynamics::{Environment, FlightStatus, FlightSummary, InsertionErrors, MissionError};
 use mdo_core::ConstraintIndex;
@@ -116,15 +121,31 @@ fn orbit_checks(
         None => reasons.push("no finite orbit at payload separation".to_string()),
     }
     let i = outcome.orbit_index;
-    if !(i.is_finite() && i <= max_orbit_index) {
+    // The cutoff state on the mean J2 circle within the closed-loop tolerances, whose
+    // orbit stays in the band (ascent_dynamics::InsertionTolerances), also counts.
+    let cutoff_ok = s
+        .insertion
+        .is_some_and(|o| o.within(&ascent_dynamics::InsertionTolerances::default()));
+    if !(i.is_finite() && i <= max_orbit_index) && !cutoff_ok {
         reasons.push(format!(
             "I_orbit {i:.4} above the insertion tolerance {max_orbit_index}"
         ));
     }
     let a_target_m = re + target_altitude_km * 1e3;
     let e_max = ALTITUDE_BAND_KM * 1e3 / a_target_m;
+    // The osculating eccentricity of a circle in the J2 field is not 0 (about 1.2e-3 at
+    // 400 km polar): the orbit flown two revolutions with J2 inside the band also counts.
+    let in_band = || {
+        s.eci
+            .and_then(|state| ascent_dynamics::insertion_orbit(env, &state).ok())
+            .is_some_and(|o| {
+                let band_m = ALTITUDE_BAND_KM * 1e3;
+                let h_m = target_altitude_km * 1e3;
+                o.min_altitude_m >= h_m - band_m && o.max_altitude_m <= h_m + band_m
+            })
+    };
     match outcome.insertion {
-        Some(err) if err.ecc.is_finite() && err.ecc <= e_max => {}
+        Some(err) if err.ecc.is_finite() && (err.ecc <= e_max || in_band()) => {}
         Some(err) => reasons.push(format!(
             "eccentricity {:.4} above {e_max:.5} (perigee and apogee within {ALTITUDE_BAND_KM} km of the target)",
             err.ecc

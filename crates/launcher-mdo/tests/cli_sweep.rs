@@ -1,5 +1,5 @@
 //! End-to-end tests of `sweep`, `sweep-merge` and `ground-track` on a tiny study (three
-//! payload cases of the nominal mission, 120 evaluations each): two shards merged give
+//! payload cases of the nominal mission, 120 evaluations each and 60 of SQP polish): two shards merged give
 //! the same study report as one unsharded run, a resumed sweep skips finished cases, and
 //! a track's largest geocentric latitude is the inclination (180 deg - i when retrograde).
 
@@ -20,6 +20,7 @@ nominal = "m130"
 "optimizer.method" = "cmaes"
 "optimizer.population" = 8
 "optimizer.max_evaluations" = 120
+"optimizer.polish_evaluations" = 60
 "optimizer.max_restarts" = 0
 "optimizer.stall_generations" = 5
 [[axes]]

@@ -46,7 +46,7 @@ fn bad_values_name_their_key() {
     assert_eq!(key_of(&short_bounds), "bounds.thrust_to_weight");
     let bad_site = NOMINAL.replace("name = \"andoya\"", "name = \"vandenberg\"");
     assert_eq!(key_of(&bad_site), "site.name");
-    let no_budget = NOMINAL.replace("max_evaluations = 250000", "max_evaluations = 0");
+    let no_budget = NOMINAL.replace("max_evaluations = 24000", "max_evaluations = 0");
     assert_eq!(key_of(&no_budget), "optimizer.max_evaluations");
     let bad_step = NOMINAL.replace("population = 100", "population = 100\nsigma0 = 0.0");
     assert_eq!(key_of(&bad_step), "optimizer.sigma0");
@@ -56,11 +56,15 @@ fn bad_values_name_their_key() {
 fn the_nominal_optimizer_is_the_documented_cma_es_recipe() {
     let o = Mission::from_toml_str(NOMINAL).unwrap().optimizer;
     assert_eq!(o.method.name(), "cmaes");
+    assert_eq!(o.formulation.name(), "constrained");
     assert_eq!(
         (o.population, o.stall_generations, o.max_restarts),
-        (100, 50, 2)
+        (24, 30, 3)
     );
-    assert_eq!((o.tolerance, o.budget()), (1e-4, 250_000));
+    assert_eq!(
+        (o.tolerance, o.budget(), o.polish_evaluations),
+        (1e-5, 24_000, 5_000)
+    );
     // Without a budget the genetic algorithm's population x generations applies.
     let default = launcher_mdo::mission::OptimizerSettings::default();
     assert_eq!(default.budget(), 100 * 400);

@@ -171,6 +171,7 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
     let mut out = json!({
         "out_dir": display_path(&args.out),
         "lift_off_mass_kg": r.lift_off_mass_kg,
+        "formulation": mission.optimizer.formulation.name(),
         "objective": r.indices.objective,
         "orbit_index": r.indices.orbit_index,
         "constraints_index": r.indices.constraints_index,
