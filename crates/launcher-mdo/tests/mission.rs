@@ -48,7 +48,7 @@ fn bad_values_name_their_key() {
     assert_eq!(key_of(&bad_site), "site.name");
     let no_budget = NOMINAL.replace("max_evaluations = 24000", "max_evaluations = 0");
     assert_eq!(key_of(&no_budget), "optimizer.max_evaluations");
-    let bad_step = NOMINAL.replace("population = 100", "population = 100\nsigma0 = 0.0");
+    let bad_step = NOMINAL.replace("population = 24", "population = 24\nsigma0 = 0.0");
     assert_eq!(key_of(&bad_step), "optimizer.sigma0");
 }
 

@@ -7,20 +7,22 @@
 //!    the constrained formulation, is a feasible result, and its insertion flown two
 //!    revolutions with J2 and no drag stays in 400 +- 5 km (mean within 3 km) at an
 //!    inclination within 0.01 deg of 90 deg (issue 15's acceptance band).
-//! 2. A short run of the same recipe ([`SHORT_BUDGET`] evaluations of CMA-ES, then
-//!    [`SHORT_POLISH`] of SQP, instead of 24 000 + 5 000) ends on a launcher that meets
-//!    the same constraints and the same band.
+//! 2. A short run of the recipe's global phase (CMA-ES with Deb's rules, [`SHORT_BUDGET`]
+//!    evaluations instead of 24 000, no SQP polish) ends on a launcher that meets the same
+//!    constraints and the same band.
 
 use launcher_mdo::constrained::ConstrainedCascade;
 use launcher_mdo::feasibility::{Outcome, Verdict};
+use launcher_mdo::optimize::cmaes_settings;
 use launcher_mdo::report::InsertionOrbitReport;
-use launcher_mdo::{Cascade, Mission, RunOptions, optimize};
-use mdo_core::{ConstrainedProblem, FEASIBILITY_TOLERANCE, NoObserver};
+use launcher_mdo::{Cascade, Mission};
+use mdo_core::{
+    Cmaes, CmaesSettings, Constrained, ConstrainedProblem, Executor, FEASIBILITY_TOLERANCE,
+    NoObserver, Ranking,
+};
 
 /// Evaluation budget of the shortened global phase (the full run uses the mission's).
 const SHORT_BUDGET: u64 = 3_000;
-/// Evaluation budget of the shortened SQP polish.
-const SHORT_POLISH: u64 = 1_500;
 /// Issue 15: the two-revolution band half-width, km, ...
 const BAND_KM: f64 = 5.0;
 /// ... the largest offset of its mean, km, ...
@@ -105,18 +107,25 @@ fn the_committed_optimum_re_flies_into_the_band_within_every_constraint() {
 fn a_short_nominal_optimization_inserts_into_the_band_within_every_constraint() {
     let mission = nominal();
     let cascade = Cascade::try_new(&mission).unwrap();
+    let problem = ConstrainedCascade::try_new(&cascade).unwrap();
     let mut settings = mission.optimizer.clone();
     settings.max_evaluations = Some(SHORT_BUDGET);
-    settings.polish_evaluations = SHORT_POLISH;
-    let options = RunOptions {
-        parallel: true,
-        ..RunOptions::default()
-    };
-    let r = optimize(&cascade, &settings, &options, &mut NoObserver).unwrap();
+    // The recipe's global phase alone: Deb's rules keep its best point feasible once one
+    // is found, where an SQP cut short by its budget may stop outside the constraints.
+    let cmaes = Cmaes::new(CmaesSettings {
+        ranking: Ranking::Feasibility,
+        ..cmaes_settings(&settings)
+    });
+    let wrapped = Constrained(problem.clone());
+    let r = Executor::new(&cmaes, &wrapped, problem.space())
+        .seed(settings.seed)
+        .run(&mut NoObserver)
+        .unwrap();
     eprintln!(
         "short run: {} evaluations in {:.1} s, {:?}, violation {:.2e}",
         r.evaluations, r.elapsed_s, r.termination, r.best_violation
     );
-    assert!(r.evaluations <= SHORT_BUDGET + SHORT_POLISH);
-    assert_inserted_within_every_constraint("short run", &cascade, &r.best_point);
+    assert!(r.evaluations <= SHORT_BUDGET);
+    let x = problem.expand(&r.best_point);
+    assert_inserted_within_every_constraint("short run", &cascade, &x);
 }
