@@ -126,7 +126,7 @@ fn orbit_checks(
     let cutoff_ok = s
         .insertion
         .is_some_and(|o| o.within(&ascent_dynamics::InsertionTolerances::default()));
-    if !(i.is_finite() && i <= max_orbit_index) && !cutoff_ok {
+    if !(cutoff_ok || i.is_finite() && i <= max_orbit_index) {
         reasons.push(format!(
             "I_orbit {i:.4} above the insertion tolerance {max_orbit_index}"
         ));
