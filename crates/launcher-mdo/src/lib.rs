@@ -10,6 +10,7 @@ pub mod aero_adapter;
 pub mod blocks;
 pub mod cascade;
 pub mod choices;
+pub mod constrained;
 pub mod design;
 pub mod feasibility;
 pub mod figures;

@@ -51,21 +51,25 @@ fn bad_values_name_their_key() {
     assert_eq!(key_of(&short_bounds), "bounds.thrust_to_weight");
     let bad_site = NOMINAL.replace("name = \"andoya\"", "name = \"vandenberg\"");
     assert_eq!(key_of(&bad_site), "site.name");
-    let no_budget = NOMINAL.replace("max_evaluations = 250000", "max_evaluations = 0");
+    let no_budget = NOMINAL.replace("max_evaluations = 24000", "max_evaluations = 0");
     assert_eq!(key_of(&no_budget), "optimizer.max_evaluations");
-    let bad_step = NOMINAL.replace("population = 100", "population = 100\nsigma0 = 0.0");
+    let bad_step = NOMINAL.replace("population = 24", "population = 24\nsigma0 = 0.0");
     assert_eq!(key_of(&bad_step), "optimizer.sigma0");
 }
 
 #[test]
 fn the_nominal_optimizer_is_the_documented_cma_es_recipe() {
     let o = Mission::from_toml_str(NOMINAL).unwrap().optimizer;
-    assert_eq!(o.method, "cmaes");
+    assert_eq!(o.method.name(), "cmaes");
+    assert_eq!(o.formulation.name(), "constrained");
     assert_eq!(
         (o.population, o.stall_generations, o.max_restarts),
-        (100, 50, 2)
+        (24, 30, 3)
     );
-    assert_eq!((o.tolerance, o.budget()), (1e-4, 250_000));
+    assert_eq!(
+        (o.tolerance, o.budget(), o.polish_evaluations),
+        (1e-5, 24_000, 5_000)
+    );
     // Without a budget the genetic algorithm's population x generations applies.
     let default = launcher_mdo::mission::OptimizerSettings::default();
     assert_eq!(default.budget(), 100 * 400);
@@ -77,4 +81,38 @@ fn unknown_keys_are_rejected_with_their_name_and_line() {
     let msg = key_of(&text);
     assert!(msg.contains("mas_kg") && msg.contains("line"), "{msg}");
     assert!(!msg.contains('\n'));
+}
+
+#[test]
+fn optimizer_choices_are_closed_and_named_with_their_allowed_values() {
+    use launcher_mdo::mission::{Formulation, OptimizerMethod};
+    let m = Mission::from_toml_str(NOMINAL).unwrap();
+    assert_eq!(m.optimizer.formulation, Formulation::Constrained);
+    assert_eq!(m.optimizer.method, OptimizerMethod::Cmaes);
+    let bad_method = NOMINAL.replace("method = \"cmaes\"", "method = \"simplex\"");
+    let msg = key_of(&bad_method);
+    assert!(
+        msg.contains("optimizer.method") && msg.contains("hybrid, genetic, gradient, cmaes"),
+        "{msg}"
+    );
+    let bad_form = NOMINAL.replace("formulation = \"constrained\"", "formulation = \"penalty\"");
+    let msg = key_of(&bad_form);
+    assert!(
+        msg.contains("optimizer.formulation") && msg.contains("thesis, constrained"),
+        "{msg}"
+    );
+    // The constrained formulation's cutoff constraints are those of the closed loop.
+    let open_loop = NOMINAL.replace(
+        "insertion_guidance = \"closed-loop\"",
+        "insertion_guidance = \"thesis\"",
+    );
+    assert_eq!(key_of(&open_loop), "optimizer.formulation");
+    let thesis = open_loop.replace("formulation = \"constrained\"", "formulation = \"thesis\"");
+    assert_eq!(
+        Mission::from_toml_str(&thesis)
+            .unwrap()
+            .optimizer
+            .formulation,
+        Formulation::Thesis
+    );
 }

@@ -219,7 +219,7 @@ fn combinations(axes: &[Axis], combine: Combine) -> Result<Vec<Vec<usize>>, Stud
 fn check_warm_start(cases: &[Case]) -> Result<(), StudyError> {
     let dim = |c: &Case| crate::design::Layout::of(&c.mission).names().len();
     for c in cases {
-        if c.mission.optimizer.method != "cmaes" {
+        if c.mission.optimizer.method != crate::mission::OptimizerMethod::Cmaes {
             return Err(StudyError::Invalid {
                 key: "warm_start".into(),
                 message: format!(
