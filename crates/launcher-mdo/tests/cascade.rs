@@ -251,12 +251,10 @@ fn an_engine_deck_and_an_aero_table_plug_into_an_optimisation_through_the_missio
     // Both fly the scheduled integration, smooth in its inputs: the deck's least-squares exit
     // area differs from the record's by 1 ulp, which the adaptive step control turns into
     // another step sequence (133 steps against 135) and a 2.7e-6 change of the objective.
+    // The nominal mission already flies the scheduled grid (with the closed-loop insertion).
+    assert!(NOMINAL_TEXT.contains("integration = \"scheduled\""));
+    let default_mission = NOMINAL_TEXT.to_string();
     let head = NOMINAL_TEXT.split("[optimizer]").next().unwrap();
-    let head = format!("{head}[flight]\nintegration = \"scheduled\"\n\n");
-    let default_mission = format!(
-        "{head}{}",
-        &NOMINAL_TEXT[NOMINAL_TEXT.find("[optimizer]").unwrap()..]
-    );
     let default = Cascade::try_new(&Mission::from_toml_str(&default_mission).unwrap()).unwrap();
     let x = table_8_3_like();
     let e = default.evaluate_design(&x).unwrap();

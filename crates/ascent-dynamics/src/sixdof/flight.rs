@@ -32,7 +32,9 @@ use crate::integrator::{
     StopReason,
 };
 use crate::mission::{FlightStatus, Mission};
-use crate::phases::{FairingCondition, InsertionCutoff, MissionError, Phase, PhaseKind};
+use crate::phases::{
+    FairingCondition, InsertionCutoff, InsertionGuidance, MissionError, Phase, PhaseKind,
+};
 use crate::range::OutOfRange;
 use crate::vehicle::{Stage, Vehicle, check};
 use nalgebra::{Matrix3, Vector3};
@@ -277,6 +279,9 @@ struct Eom<'a> {
     settings: &'a SixDofSettings,
     heading_rad: f64,
     max_incidence_rad: f64,
+    /// Whether the mission's insertion is the closed loop (the reference is then tracked
+    /// through the insertion).
+    closed_loop: bool,
     /// Mass with nothing of this stage burnt, in the current fairing state (kg).
     reference_mass_kg: f64,
     fairing_separated: bool,
@@ -311,8 +316,11 @@ impl Eom<'_> {
         mdot: f64,
     ) -> Vector3<f64> {
         let (north, east, up) = local_axes(r_e);
+        // The reference is tracked before the insertion, and through it when the 3DOF
+        // insertion is the closed loop (the 6DOF then flies its steering as an attitude
+        // command, so the comparison tests the attitude dynamics, not eq. 6.3's drift).
         if let Some(track) = &self.settings.reference
-            && self.phase.kind != PhaseKind::OrbitInsertion
+            && (self.closed_loop || self.phase.kind != PhaseKind::OrbitInsertion)
         {
             let [n, e, u] = track.command(t, [north.dot(v_e), east.dot(v_e), up.dot(v_e)]);
             return north * n + east * e + up * u;
@@ -878,6 +886,8 @@ impl<'a> SixDof<'a> {
             settings: &self.settings,
             heading_rad,
             max_incidence_rad: self.mission.settings().guidance.max_incidence_rad,
+            closed_loop: self.mission.settings().insertion_guidance
+                == InsertionGuidance::ClosedLoop,
             reference_mass_kg: f.reference_mass_kg,
             fairing_separated: f.fairing_separated,
         }

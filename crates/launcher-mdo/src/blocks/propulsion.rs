@@ -6,8 +6,8 @@
 //! engine deck ([`DeckEngine`]) in place of the surfaces of chosen stages.
 
 use liquid_propulsion::{
-    Combustion, EngineDeck, EngineInputs, EnginePerformance, PropellantPair, PropulsionError,
-    PropulsionModel, SurfaceModel,
+    Combustion, Cycle, CycleSettings, EngineDeck, EngineInputs, EnginePerformance, PropellantPair,
+    PropulsionError, PropulsionModel, SurfaceModel, power_balance,
 };
 use std::fmt::Debug;
 
@@ -91,6 +91,8 @@ pub struct DeckEngine {
     deck: EngineDeck,
     pair: PropellantPair,
     performance: EnginePerformance,
+    chamber_pressure_pa: f64,
+    cycle_settings: CycleSettings,
 }
 
 impl DeckEngine {
@@ -149,6 +151,8 @@ impl DeckEngine {
             deck,
             pair: surface.pair().clone(),
             performance,
+            chamber_pressure_pa,
+            cycle_settings: *surface.cycle_settings(),
         })
     }
 
@@ -160,6 +164,26 @@ impl DeckEngine {
     /// The engine per unit flow (chamber state completed as documented on the type).
     pub fn performance(&self) -> &EnginePerformance {
         &self.performance
+    }
+
+    /// The engine per unit flow with `cycle`'s power balance at the deck's chamber pressure
+    /// and mixture ratio (`liquid_propulsion::power_balance`), which the component engine
+    /// mass reads; the deck's Isp already holds the cycle's losses, so only `power` is added.
+    ///
+    /// # Errors
+    /// [`PropulsionError`] when the power balance refuses the deck's pressure or pair.
+    pub fn performance_with(&self, cycle: Cycle) -> Result<EnginePerformance, PropulsionError> {
+        let power = power_balance(
+            &self.pair,
+            cycle,
+            self.chamber_pressure_pa,
+            self.performance.mixture_ratio,
+            &self.cycle_settings,
+        )?;
+        Ok(EnginePerformance {
+            power: Some(power),
+            ..self.performance
+        })
     }
 }
 
@@ -209,7 +233,7 @@ impl PropulsionBlock for MissionPropulsion {
     ) -> Result<EnginePerformance, PropulsionError> {
         match self.stage(stage)? {
             StageEngine::Surface(m) => m.performance(inputs),
-            StageEngine::Deck(d) => Ok(d.performance),
+            StageEngine::Deck(d) => d.performance_with(inputs.cycle),
         }
     }
 
