@@ -19,7 +19,7 @@
 //! frame, 3 translational kinematics in spherical coordinates, 3 rotational dynamics in
 //! body axes, 3 auxiliary equations of the aerodynamic angles, 6 rotational kinematics (3 in
 //! the start frame, 3 in the local frame) and 3 of the TVC dynamics. This module integrates
-//! 19 states, with the same content in another parametrization:
+//! 20 states, with the same content in another parametrization:
 //!
 //! ```text
 //! dr/dt = v                                              (3, ECI: replaces the 3 spherical kinematics)
@@ -29,6 +29,7 @@
 //! dm/dt = -q                                             (1)
 //! d(delta_p, delta_y)/dt, d2(delta_p, delta_y)/dt2       (4: the TVC servo, 2nd order per axis)
 //! d(t_sat)/dt = 1 while a command exceeds the gimbal limit (1, a counter)
+//! d(t_lim)/dt = 1 while the incidence limiter is active      (1, a counter)
 //! ```
 //!
 //! The aerodynamic angles are not integrated: alpha_total follows from the body axis and
