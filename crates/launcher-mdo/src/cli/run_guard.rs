@@ -117,7 +117,7 @@ impl Manifest {
             Err(CliError::new(
                 "--resume",
                 format!(
-                    "{what} changed since the checkpoint in {} was written (run of {}); resume with the same {what} or start a fresh run with --force",
+                    "the {what} changed since the checkpoint in {} was written (run of {}); resume with the same {what} or start a fresh run with --force",
                     dir.display(),
                     old.mission_file
                 ),
@@ -127,10 +127,10 @@ impl Manifest {
             return refuse("manifest format");
         }
         if old.mission_fingerprint != self.mission_fingerprint || old.optimizer != self.optimizer {
-            return refuse("the mission");
+            return refuse("mission");
         }
         if old.version != self.version || old.binary_fingerprint != self.binary_fingerprint {
-            return refuse("the launcher-mdo binary (its models)");
+            return refuse("launcher-mdo binary (its models)");
         }
         Ok(())
     }

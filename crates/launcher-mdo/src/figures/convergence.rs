@@ -175,13 +175,18 @@ fn draw_curve(
     Ok(())
 }
 
-/// Writes `convergence_objective.svg` (log scale) and `convergence_lift_off_mass.svg`
-/// into `dir`; nothing when the history is empty.
+/// Writes `convergence_objective.svg` (log scale, its axis titled `objective_label`: eq. 7.1
+/// or the constrained formulation's lift-off mass) and `convergence_lift_off_mass.svg` into
+/// `dir`; nothing when the history is empty.
 ///
 /// # Errors
 /// [`FigureError`] when a file cannot be drawn or written (for example when no generation
 /// has a buildable design).
-pub fn draw(dir: &Path, points: &[ConvergencePoint]) -> Result<Vec<PathBuf>, FigureError> {
+pub fn draw(
+    dir: &Path,
+    points: &[ConvergencePoint],
+    objective_label: &str,
+) -> Result<Vec<PathBuf>, FigureError> {
     if points.is_empty() {
         return Ok(Vec::new());
     }
@@ -190,7 +195,7 @@ pub fn draw(dir: &Path, points: &[ConvergencePoint]) -> Result<Vec<PathBuf>, Fig
             path,
             points,
             "Objective convergence, best of each generation (cf. thesis Fig. 8.1)",
-            "objective f, eq. 7.1 (-)",
+            objective_label,
             |p| p.best_objective,
             true,
             BLUE,

@@ -16,7 +16,7 @@ pub struct ConvergencePoint {
     pub best_objective: f64,
     /// Lift-off mass of the best design so far, kg (NaN when it cannot be sized).
     pub lift_off_mass_kg: f64,
-    /// Solver phase (`genetic`, `gradient`, `cma-es`).
+    /// Solver phase (`genetic`, `gradient`, `cma-es`, `sqp`).
     #[serde(skip)]
     pub phase: &'static str,
 }
@@ -27,6 +27,7 @@ fn phase_label(phase: &str) -> &'static str {
         "genetic" => "genetic",
         "gradient" => "gradient",
         "cma-es" | "cmaes" => "cma-es",
+        "sqp" => "sqp",
         _ => "other",
     }
 }

@@ -138,7 +138,13 @@ pub fn write_run(
             report.lift_off_mass_kg * 1e-3
         ),
     )?];
-    let conv = figures::convergence::draw(&fig_dir, &points)?;
+    let objective_label = match mission.optimizer.formulation {
+        crate::mission::Formulation::Thesis => "objective f, eq. 7.1 (-)",
+        crate::mission::Formulation::Constrained => {
+            "objective: lift-off mass (t), best by Deb's rules"
+        }
+    };
+    let conv = figures::convergence::draw(&fig_dir, &points, objective_label)?;
     if !conv.is_empty() {
         links.push(FigureLink {
             title: "Objective convergence (cf. thesis Fig. 8.1)".into(),
