@@ -54,9 +54,26 @@ pub const MISSING_CONSTRAINT: f64 = -100.0;
 /// closed-loop guidance takes over after the first 5 % of the burn.
 pub const FINAL_ACTIVE_RATIO: f64 = 0.95;
 
-/// Constraints of the cutoff (margin and four errors), of the flight (two loads, dynamic
-/// pressure) and of the primary guidance end.
-const FLIGHT_CONSTRAINTS: usize = 5 + 3 + 4;
+/// Names of the flight constraints, shared by the full-vehicle and the trajectory-only
+/// formulations (`crate::trajectory_only::PAYLOAD_CONSTRAINT_NAMES`): the cutoff (margin and
+/// four errors), the flight (two loads, dynamic pressure) and the primary guidance end.
+pub const FLIGHT_CONSTRAINT_NAMES: [&str; FLIGHT_CONSTRAINTS] = [
+    "propellant_margin",
+    "cutoff_radius",
+    "cutoff_speed",
+    "cutoff_flight_path_angle",
+    "cutoff_inclination",
+    "axial_load",
+    "normal_load",
+    "dynamic_pressure",
+    "guidance_gamma",
+    "guidance_chi",
+    "alignment_alpha",
+    "alignment_beta",
+];
+
+/// Number of [`FLIGHT_CONSTRAINT_NAMES`].
+pub const FLIGHT_CONSTRAINTS: usize = 5 + 3 + 4;
 
 /// How a reduced coordinate of the full design vector is filled.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -175,22 +192,7 @@ impl<'a> ConstrainedCascade<'a> {
 
     /// Names of the constraints, in the order [`ConstrainedProblem::evaluate`] writes them.
     pub fn constraint_names(&self) -> Vec<String> {
-        let mut names: Vec<String> = [
-            "propellant_margin",
-            "cutoff_radius",
-            "cutoff_speed",
-            "cutoff_flight_path_angle",
-            "cutoff_inclination",
-            "axial_load",
-            "normal_load",
-            "dynamic_pressure",
-            "guidance_gamma",
-            "guidance_chi",
-            "alignment_alpha",
-            "alignment_beta",
-        ]
-        .map(String::from)
-        .to_vec();
+        let mut names: Vec<String> = FLIGHT_CONSTRAINT_NAMES.map(String::from).to_vec();
         let n = self.cascade.layout().stages;
         for k in 1..=n {
             names.push(format!("stage{k}_fineness"));

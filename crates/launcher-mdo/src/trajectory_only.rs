@@ -348,8 +348,9 @@ pub const RESTORE_PROBE_KG: f64 = 1.0;
 /// Secant steps of the margin restoration.
 pub const RESTORE_ITERATIONS: u32 = 4;
 
-/// Scale of the propellant-margin constraint, kg (1 kg of propellant left is `g = 0.1`).
-pub const MARGIN_SCALE_KG: f64 = 10.0;
+/// Scale of the propellant-margin constraint, kg (1 kg of propellant left is `g = 0.1`):
+/// the full-vehicle formulation's.
+pub use crate::constrained::MARGIN_SCALE_KG;
 /// Scale of the load-factor constraints, g.
 const LOAD_SCALE_G: f64 = 0.5;
 /// Scale of the dynamic-pressure constraint, Pa.
@@ -386,23 +387,12 @@ pub struct PayloadConstraints<'a> {
 pub const AXIAL_LOAD_CONSTRAINT: usize = 5;
 
 /// Number of inequality constraints of [`PayloadConstraints`].
-pub const PAYLOAD_INEQUALITIES: usize = 12;
+pub const PAYLOAD_INEQUALITIES: usize = crate::constrained::FLIGHT_CONSTRAINTS;
 
-/// Names of the [`PayloadConstraints`] inequalities, in order.
-pub const PAYLOAD_CONSTRAINT_NAMES: [&str; PAYLOAD_INEQUALITIES] = [
-    "propellant_margin",
-    "cutoff_radius",
-    "cutoff_speed",
-    "cutoff_flight_path_angle",
-    "cutoff_inclination",
-    "axial_load",
-    "normal_load",
-    "dynamic_pressure",
-    "primary_gamma",
-    "primary_chi",
-    "primary_alpha",
-    "primary_beta",
-];
+/// Names of the [`PayloadConstraints`] inequalities, in order: the full-vehicle
+/// formulation's flight constraints ([`crate::constrained::FLIGHT_CONSTRAINT_NAMES`]).
+pub const PAYLOAD_CONSTRAINT_NAMES: [&str; PAYLOAD_INEQUALITIES] =
+    crate::constrained::FLIGHT_CONSTRAINT_NAMES;
 
 impl PayloadProblem {
     /// The [`PayloadConstraints`] inequalities of an evaluation into `g`; None when the
